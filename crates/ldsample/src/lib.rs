@@ -1,0 +1,23 @@
+//! ldsample: low-discrepancy sequences, their randomizations and the baselines they are
+//! measured against, for image synthesis.
+//!
+//! Layers: `directions` / `radical` (the constructions' number theory), `sobol` / `halton` /
+//! `baseline` / `poisson` (the generators), `scramble` (randomizers, kept separate from the
+//! sequences), `generator` (one entry point by name, used by the bindings and the CLI).
+
+pub mod baseline;
+pub mod directions;
+pub mod error;
+pub mod generator;
+pub mod halton;
+pub mod limits;
+pub mod parallel;
+pub mod poisson;
+pub mod radical;
+pub mod rng;
+pub mod scramble;
+pub mod sobol;
+pub mod word;
+
+pub use error::{Error, Result};
+pub use generator::{catalogue, points, Generator, GeneratorInfo, Output, Params, Value};

@@ -1,0 +1,201 @@
+//! The Sobol sequence (Sobol 1967) with Joe-Kuo direction numbers, in Gray-code order
+//! (Antonov & Saleev 1979), the order SciPy uses: point i is the XOR of the direction numbers
+//! selected by the bits of gray(i) = i ^ (i >> 1).
+//!
+//! Sequential runs step by one XOR per dimension; any index can be reached directly, so a
+//! chunk of points can start anywhere (fast_forward, parallel chunks, random access).
+
+use crate::directions::direction_matrix;
+use crate::error::{Error, Result};
+use crate::parallel::par_rows;
+use crate::scramble::{dimension_keys, lms_matrices, owen_word, Base2Kind, PURPOSE_OWEN, PURPOSE_SHIFT, PURPOSE_SHUFFLE};
+use crate::rng::hash2;
+use crate::word::{FromWord, Word};
+
+/// A d-dimensional Sobol sequence with W-bit words and one base-2 randomization.
+#[derive(Debug, Clone)]
+pub struct Sobol<W: Word> {
+    d: usize,
+    v: Vec<W>,
+    kind: Base2Kind,
+    keys: Vec<u64>,
+    shuffle_key: Option<u64>,
+}
+
+impl<W: Word> Sobol<W> {
+    /// Builds the generator; `seed` keys the randomization and the optional index shuffle.
+    pub fn new(d: usize, kind: Base2Kind, seed: u64, shuffle: bool) -> Result<Self> {
+        let mut v = direction_matrix::<W>(d)?;
+        let keys = match kind {
+            Base2Kind::None => vec![0; d],
+            Base2Kind::DigitalShift | Base2Kind::Lms => dimension_keys(seed, PURPOSE_SHIFT, d),
+            Base2Kind::Owen => dimension_keys(seed, PURPOSE_OWEN, d),
+        };
+        if kind == Base2Kind::Lms {
+            lms_matrices(&mut v, d, seed);
+        }
+        let shuffle_key = shuffle.then(|| hash2(seed, PURPOSE_SHUFFLE));
+        Ok(Sobol { d, v, kind, keys, shuffle_key })
+    }
+
+    pub fn dim(&self) -> usize {
+        self.d
+    }
+
+    /// Number of points before the sequence runs out of index bits.
+    pub fn capacity(&self) -> u128 {
+        1u128 << W::BITS
+    }
+
+    /// The unscrambled word of every dimension at Gray-code index `i`, into `state`.
+    fn state_at(&self, i: u64, state: &mut [W]) {
+        state.iter_mut().for_each(|s| *s = W::default());
+        let mut g = i ^ (i >> 1);
+        while g != 0 {
+            let k = g.trailing_zeros() as usize;
+            let row = &self.v[k * self.d..(k + 1) * self.d];
+            state.iter_mut().zip(row).for_each(|(s, &r)| *s ^= r);
+            g &= g - 1;
+        }
+    }
+
+    #[inline(always)]
+    fn shuffle_index(&self, i: u64) -> u64 {
+        match self.shuffle_key {
+            None => i,
+            Some(key) => owen_word::<W>(W::from_u64(i), key).to_u64(),
+        }
+    }
+
+    /// Checks that points start..start+n exist.
+    pub fn check_range(&self, start: u64, n: u64) -> Result<()> {
+        let end = start as u128 + n as u128;
+        if end > self.capacity() {
+            return Err(Error::too_large(format!(
+                "sobol with {}-bit words has 2^{} points; start={start} + n={n} goes past it (use bits=64)",
+                W::BITS,
+                W::BITS
+            )));
+        }
+        Ok(())
+    }
+
+    /// Points start..start+n into `out` (row-major, n x d), in parallel.
+    pub fn fill<T: FromWord<W>>(&self, start: u64, out: &mut [T]) -> Result<()> {
+        let n = (out.len() / self.d) as u64;
+        self.check_range(start, n)?;
+        match self.kind {
+            Base2Kind::None => self.fill_with(start, out, |_, x| x),
+            Base2Kind::DigitalShift | Base2Kind::Lms => {
+                let shifts: Vec<W> = self.keys.iter().map(|&k| W::from_u64(k)).collect();
+                self.fill_with(start, out, move |j, x| x ^ shifts[j])
+            }
+            Base2Kind::Owen => self.fill_with(start, out, |j, x| owen_word::<W>(x, self.keys[j])),
+        }
+        Ok(())
+    }
+
+    fn fill_with<T: FromWord<W>, S: Fn(usize, W) -> W + Sync>(&self, start: u64, out: &mut [T], scr: S) {
+        let d = self.d;
+        par_rows(out, d, |first, rows| {
+            let mut state = vec![W::default(); d];
+            let first = start + first;
+            if self.shuffle_key.is_some() {
+                for (r, row) in rows.chunks_exact_mut(d).enumerate() {
+                    self.state_at(self.shuffle_index(first + r as u64), &mut state);
+                    for (j, (o, &s)) in row.iter_mut().zip(&state).enumerate() {
+                        *o = T::from_word(scr(j, s));
+                    }
+                }
+                return;
+            }
+            self.state_at(first, &mut state);
+            let mut i = first;
+            for row in rows.chunks_exact_mut(d) {
+                for (j, (o, &s)) in row.iter_mut().zip(&state).enumerate() {
+                    *o = T::from_word(scr(j, s));
+                }
+                i += 1;
+                // gray(i) differs from gray(i-1) in bit trailing_zeros(i)
+                let k = (i.trailing_zeros() as usize).min(W::BITS as usize - 1);
+                let dirs = &self.v[k * d..(k + 1) * d];
+                state.iter_mut().zip(dirs).for_each(|(s, &v)| *s ^= v);
+            }
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(d: usize, n: usize, kind: Base2Kind, seed: u64, shuffle: bool) -> Vec<u32> {
+        let s = Sobol::<u32>::new(d, kind, seed, shuffle).unwrap();
+        let mut out = vec![0u32; n * d];
+        s.fill(0, &mut out).unwrap();
+        out
+    }
+
+    #[test]
+    fn golden_first_points() {
+        // SciPy Sobol(2, scramble=False): (0,0), (.5,.5), (.75,.25), (.25,.75), (.375,.375)
+        let p = pts(2, 5, Base2Kind::None, 0, false);
+        let f: Vec<f64> = p.iter().map(|&x| x as f64 / 4294967296.0).collect();
+        assert_eq!(f, vec![0.0, 0.0, 0.5, 0.5, 0.75, 0.25, 0.25, 0.75, 0.375, 0.375]);
+    }
+
+    #[test]
+    fn random_access_equals_sequential() {
+        let s = Sobol::<u32>::new(5, Base2Kind::Owen, 3, false).unwrap();
+        let mut all = vec![0u32; 100 * 5];
+        s.fill(0, &mut all).unwrap();
+        let mut tail = vec![0u32; 37 * 5];
+        s.fill(63, &mut tail).unwrap();
+        assert_eq!(&all[63 * 5..], &tail[..]);
+    }
+
+    /// Every elementary interval of volume 2^-m holds exactly one of the first 2^m points.
+    fn is_0m2_net(p: &[u32], d: usize, j0: usize, j1: usize, m: u32) -> bool {
+        (0..=m).all(|a| {
+            let b = m - a;
+            let mut count = vec![0u32; 1 << m];
+            for r in 0..(1usize << m) {
+                let x = if a == 0 { 0 } else { p[r * d + j0] >> (32 - a) };
+                let y = if b == 0 { 0 } else { p[r * d + j1] >> (32 - b) };
+                count[((x << b) | y) as usize] += 1;
+            }
+            count.iter().all(|&c| c == 1)
+        })
+    }
+
+    #[test]
+    fn first_two_dims_are_0m2_nets_scrambled_or_not() {
+        for kind in [Base2Kind::None, Base2Kind::DigitalShift, Base2Kind::Owen, Base2Kind::Lms] {
+            for shuffle in [false, true] {
+                let p = pts(2, 1 << 10, kind, 42, shuffle);
+                for m in 1..=10 {
+                    let rows = &p[..(1 << m) * 2];
+                    assert!(is_0m2_net(rows, 2, 0, 1, m), "{kind:?} shuffle={shuffle} m={m}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bits64_matches_bits32_in_the_top_half() {
+        let a = Sobol::<u32>::new(8, Base2Kind::None, 0, false).unwrap();
+        let b = Sobol::<u64>::new(8, Base2Kind::None, 0, false).unwrap();
+        let mut pa = vec![0u32; 1000 * 8];
+        let mut pb = vec![0u64; 1000 * 8];
+        a.fill(0, &mut pa).unwrap();
+        b.fill(0, &mut pb).unwrap();
+        assert!(pa.iter().zip(&pb).all(|(&x, &y)| x as u64 == y >> 32));
+    }
+
+    #[test]
+    fn past_capacity_is_refused() {
+        let s = Sobol::<u32>::new(2, Base2Kind::None, 0, false).unwrap();
+        assert!(s.check_range(u32::MAX as u64, 2).is_err());
+        assert!(s.check_range(u32::MAX as u64, 1).is_ok());
+    }
+}
