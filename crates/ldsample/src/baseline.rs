@@ -124,7 +124,7 @@ impl Jittered {
         let lo = (n as f64).powf(1.0 / d as f64).floor().max(1.0) as u64;
         let sizes = |k: u64| (k as u128).checked_pow(d as u32).map_or("too large".into(), |v| v.to_string());
         Err(Error::invalid(format!(
-            "jittered needs N = k^d points (one per cell of a k^{d} grid); N={n} is not a perfect {d}-th power; nearest valid sizes: {} ({lo}^{d}) and {} ({}^{d})",
+            "jittered needs N = k^d points (one per cell of a k^{d} grid); N={n} is not of the form k^{d}; nearest valid sizes: {} ({lo}^{d}) and {} ({}^{d})",
             sizes(lo),
             sizes(lo + 1),
             lo + 1

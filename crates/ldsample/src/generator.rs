@@ -73,6 +73,9 @@ pub struct GeneratorInfo {
 
 const NONE_ONLY: &[&str] = &["none"];
 
+/// Dimension cap for generators with no construction limit (memory is checked separately).
+pub const MAX_FREE_DIM: usize = 1 << 20;
+
 /// Every generator, with its randomizations and parameters.
 pub fn catalogue() -> Vec<GeneratorInfo> {
     let p = |name, default, doc| ParamInfo { name, default, doc };
@@ -111,7 +114,7 @@ pub fn catalogue() -> Vec<GeneratorInfo> {
             randomizations: NONE_ONLY,
             params: vec![],
             integer: Some("uint64"),
-            max_dim: usize::MAX,
+            max_dim: MAX_FREE_DIM,
         },
         GeneratorInfo {
             name: "ansi-rand",
@@ -120,7 +123,7 @@ pub fn catalogue() -> Vec<GeneratorInfo> {
             randomizations: NONE_ONLY,
             params: vec![],
             integer: Some("uint32 (the raw rand() values)"),
-            max_dim: usize::MAX,
+            max_dim: MAX_FREE_DIM,
         },
         GeneratorInfo {
             name: "jittered",
@@ -138,7 +141,7 @@ pub fn catalogue() -> Vec<GeneratorInfo> {
             randomizations: NONE_ONLY,
             params: vec![p("size", "n", "the set size N")],
             integer: None,
-            max_dim: usize::MAX,
+            max_dim: MAX_FREE_DIM,
         },
         GeneratorInfo {
             name: "poisson-disk",

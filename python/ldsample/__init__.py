@@ -1,0 +1,24 @@
+"""ldsample: fast, exact low-discrepancy sampling for image synthesis.
+
+>>> import ldsample
+>>> ldsample.points("halton", 3, 2)
+array([[0.        , 0.        ],
+       [0.5       , 0.33333333],
+       [0.25      , 0.66666667]])
+"""
+
+from ._api import catalogue, generator_names, points
+from ._core import __version__
+from .engines import AnsiRand, Engine, Halton, Random, Sobol
+
+__all__ = [
+    "AnsiRand",
+    "Engine",
+    "Halton",
+    "Random",
+    "Sobol",
+    "__version__",
+    "catalogue",
+    "generator_names",
+    "points",
+]

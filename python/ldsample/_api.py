@@ -1,0 +1,107 @@
+"""Argument checking and the `points` function: every user error becomes a ValueError or
+TypeError that says what was wrong and what is allowed, before any work is done."""
+
+from __future__ import annotations
+
+import numbers
+from typing import Any
+
+import numpy as np
+
+from . import _core
+
+_DTYPES = {"float64": "float64", "float32": "float32", "uint32": "uint32", "uint64": "uint64"}
+_SEED_LIMIT = 2**64
+
+
+def catalogue() -> list[dict[str, Any]]:
+    """Every generator with its kind, randomizations, parameters and limits."""
+    return _core.catalogue()
+
+
+def generator_names() -> list[str]:
+    return [g["name"] for g in _core.catalogue()]
+
+
+def check_int(value: Any, name: str, minimum: int = 0) -> int:
+    """An integer >= minimum, or a TypeError/ValueError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer; got {type(value).__name__} {value!r}")
+    value = int(value)
+    if value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}; got {value}")
+    return value
+
+
+def check_seed(seed: Any) -> int | None:
+    """None (fresh entropy) or an integer in [0, 2^64)."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise TypeError(f"seed must be an integer in [0, 2**64) or None; got {type(seed).__name__}")
+    seed = int(seed)
+    if not 0 <= seed < _SEED_LIMIT:
+        raise ValueError(f"seed must be in [0, 2**64); got {seed}")
+    return seed
+
+
+def check_dtype(dtype: Any) -> str:
+    try:
+        name = np.dtype(dtype).name
+    except TypeError as exc:
+        raise TypeError(f"dtype must be one of {', '.join(_DTYPES)}; got {dtype!r}") from exc
+    if name not in _DTYPES:
+        raise ValueError(f"dtype must be one of {', '.join(_DTYPES)}; got {name}")
+    return name
+
+
+def check_workers(workers: Any) -> int | None:
+    """SciPy's convention: None or -1 means all cores, else a positive count."""
+    if workers is None or workers == -1:
+        return None
+    return check_int(workers, "workers", 1)
+
+
+def check_scramble(scramble: Any) -> str:
+    if not isinstance(scramble, str):
+        raise TypeError(f"scramble must be a string naming a randomization; got {type(scramble).__name__}")
+    return scramble
+
+
+def points(
+    name: str,
+    n: int,
+    d: int = 2,
+    *,
+    scramble: str = "none",
+    seed: int | None = None,
+    dtype: Any = np.float64,
+    workers: int | None = None,
+    **params: Any,
+) -> np.ndarray:
+    """The first n points of generator `name` in [0, 1)^d as an (n, d) array.
+
+    `scramble` names a randomization (see `ldsample.catalogue()`), `seed` makes it
+    reproducible on every platform and thread count; extra keyword arguments are the
+    generator's parameters (e.g. ``bits=64`` for Sobol, ``radius=0.05`` for Poisson disk).
+    For point sets (hammersley, jittered, n-rooks, poisson-disk) n is the set size N.
+
+    >>> import ldsample
+    >>> ldsample.points("sobol", 4, 2)
+    array([[0.  , 0.  ],
+           [0.5 , 0.5 ],
+           [0.75, 0.25],
+           [0.25, 0.75]])
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a string; got {type(name).__name__}")
+    n = check_int(n, "n", 0)
+    d = check_int(d, "d", 1)
+    seed = check_seed(seed)
+    dt = check_dtype(dtype)
+    scramble = check_scramble(scramble)
+    w = check_workers(workers)
+    gen = _core.Generator(name, d, scramble, seed, max(n, 1), params)
+    if n == 0:
+        return np.empty((0, d), dtype=dt)
+    return gen.fill(0, n, dt, w)

@@ -1,0 +1,33 @@
+"""Type stubs for the compiled extension (crates/ldsample-py)."""
+
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+_DType = Literal["float64", "float32", "uint32", "uint64"]
+
+class Generator:
+    """A built generator; rows of its point stream are filled on demand."""
+
+    def __init__(
+        self,
+        name: str,
+        d: int,
+        scramble: str = "none",
+        seed: int | None = None,
+        size: int | None = None,
+        params: dict[str, bool | int | float | str] | None = None,
+    ) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def d(self) -> int: ...
+    @property
+    def capacity(self) -> int: ...
+    def fill(self, start: int, n: int, dtype: _DType = "float64", workers: int | None = None) -> npt.NDArray[Any]: ...
+
+def catalogue() -> list[dict[str, Any]]: ...
+def max_output_bytes() -> int: ...

@@ -1,0 +1,168 @@
+"""The `ldsample` command line. User errors exit with status 2 and one line on stderr."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, no usage dump
+        sys.stderr.write(f"ldsample: error: {message} (see 'ldsample --help')\n")
+        raise SystemExit(2)
+
+
+class UserError(Exception):
+    """A mistake in the command line; reported as one line, exit status 2."""
+
+
+def _parse_params(items: Sequence[str]) -> dict[str, str]:
+    params: dict[str, str] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise UserError(f"--param expects key=value; got '{item}'")
+        params[key.strip()] = value.strip()
+    return params
+
+
+def _format_rows(pts: np.ndarray) -> str:
+    if pts.dtype == np.float64:
+        rows = pts.tolist()
+        return "".join(" ".join(repr(x) for x in row) + "\n" for row in rows)
+    return "".join(" ".join(str(x) for x in row) + "\n" for row in pts)
+
+
+def cmd_points(a: argparse.Namespace) -> None:
+    from . import points
+
+    pts = points(a.name, a.n, a.d, scramble=a.scramble, seed=a.seed, dtype=a.dtype, **_parse_params(a.param))
+    if a.format == "npy":
+        if a.output is None:
+            raise UserError("--format npy needs -o FILE (binary output)")
+        np.save(a.output, pts)
+        return
+    if a.format == "csv":
+        header = ",".join(f"x{j}" for j in range(pts.shape[1]))
+        text = header + "\n" + _format_rows(pts).replace(" ", ",")
+    else:
+        text = _format_rows(pts)
+    if a.output is None:
+        sys.stdout.write(text)
+    else:
+        Path(a.output).write_text(text)
+
+
+def cmd_plot(a: argparse.Namespace) -> None:
+    from . import points
+    from .plot import plot_point_sets
+
+    if not a.output.lower().endswith(".png"):
+        raise UserError(f"-o must name a .png file; got '{a.output}'")
+    rows = []
+    for name in a.names:
+        sets = {n: points(name, n, 2, scramble=a.scramble, seed=a.seed, **_parse_params(a.param)) for n in a.n}
+        rows.append((name if a.scramble == "none" else f"{name} ({a.scramble})", sets))
+    out = plot_point_sets(rows, a.output, grid=not a.no_grid)
+    print(out)
+
+
+def cmd_list(a: argparse.Namespace) -> None:
+    from . import catalogue
+
+    for g in catalogue():
+        print(f"{g['name']}  [{g['kind']}, d <= {g['max_dim']}]")
+        print(f"    {g['doc']}")
+        print(f"    randomizations: {', '.join(g['randomizations'])}")
+        for name, default, doc in g["params"]:
+            print(f"    param {name} (default {default}): {doc}")
+        if g["integer"]:
+            print(f"    integer output: {g['integer']}")
+
+
+def cmd_reproduce(a: argparse.Namespace) -> None:
+    from . import reproduce
+
+    preset = "full" if a.full else ("tiny" if a.tiny else "quick")
+    out = reproduce.run(a.out, preset=preset, seed=a.seed, only=a.only)
+    print(f"report written to {out.resolve()}")
+    for p in sorted(out.rglob("*.png")):
+        print(f"  figure: {p.resolve()}")
+
+
+def _nonneg_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got '{text}'") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {v}")
+    return v
+
+
+def _pos_int(text: str) -> int:
+    v = _nonneg_int(text)
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {v}")
+    return v
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="ldsample", description="Low-discrepancy sampling for image synthesis.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("points", help="print or save a generator's points")
+    s.add_argument("name")
+    s.add_argument("-n", type=_nonneg_int, required=True, help="number of points")
+    s.add_argument("-d", type=_pos_int, default=2, help="dimensions (default 2)")
+    s.add_argument("--scramble", default="none", help="randomization (see 'ldsample list')")
+    s.add_argument("--seed", type=_nonneg_int, default=None)
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="generator parameter")
+    s.add_argument("--dtype", default="float64", choices=["float64", "float32", "uint32", "uint64"])
+    s.add_argument("--format", default="txt", choices=["txt", "csv", "npy"])
+    s.add_argument("-o", "--output", default=None, help="file (default: stdout)")
+    s.set_defaults(func=cmd_points)
+
+    s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5")
+    s.add_argument("names", nargs="+")
+    s.add_argument("-n", type=_pos_int, nargs="+", default=[16, 64])
+    s.add_argument("--scramble", default="none")
+    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
+    s.add_argument("--no-grid", action="store_true", help="omit the strata grid")
+    s.add_argument("-o", "--output", required=True, help="PNG file")
+    s.set_defaults(func=cmd_plot)
+
+    s = sub.add_parser("list", help="every generator, its randomizations and parameters")
+    s.set_defaults(func=cmd_list)
+
+    s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)")
+    g = s.add_mutually_exclusive_group()
+    g.add_argument("--quick", action="store_true", help="reduced sizes (default)")
+    g.add_argument("--full", action="store_true", help="the paper's sizes")
+    g.add_argument("--tiny", action="store_true", help="smallest sizes, for tests")
+    s.add_argument("--out", default="ldsample-out", help="output folder (default ldsample-out)")
+    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--only", nargs="+", default=None, metavar="SECTION")
+    s.set_defaults(func=cmd_reproduce)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        args.func(args)
+    except (UserError, ValueError, TypeError, RuntimeError, OSError) as exc:
+        sys.stderr.write(f"ldsample: error: {exc}\n")
+        return 2
+    except BrokenPipeError:
+        return 0
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,176 @@
+"""Stateful engines for the extensible sequences, with `scipy.stats.qmc` semantics:
+`random(n)`, `random_base2(m)`, `fast_forward(n)`, `reset()`, `num_generated`.
+
+Every draw is random access into one fixed stream, so `fast_forward` costs nothing and
+drawing 10 then 6 points equals drawing 16.
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._api import check_dtype, check_int, check_seed, check_workers
+
+
+class Engine:
+    """A sequence generator with a position. Subclasses set `_name` and map `scramble`."""
+
+    _name = ""
+    _scramble_true = "none"
+
+    def __init__(self, d: int, *, scramble: bool | str = True, seed: int | None = None, **params: Any) -> None:
+        self.d = check_int(d, "d", 1)
+        if isinstance(scramble, bool):
+            scramble = self._scramble_true if scramble else "none"
+        elif not isinstance(scramble, str):
+            raise TypeError(f"scramble must be a bool or a randomization name; got {type(scramble).__name__}")
+        self.scramble = scramble
+        self.seed = check_seed(seed)
+        if self.seed is None and scramble != "none":
+            self.seed = int(np.random.SeedSequence().generate_state(1, np.uint64)[0])
+        self.params = params
+        self._gen = _core.Generator(self._name, self.d, scramble, self.seed, None, params)
+        self.num_generated = 0
+
+    def _check_room(self, n: int) -> None:
+        if self.num_generated + n > self._gen.capacity:
+            raise ValueError(
+                f"{self._name}: {self.num_generated} points drawn, {n} more would pass the "
+                f"{self._gen.capacity} points this sequence has"
+            )
+
+    def random(self, n: int = 1, *, dtype: Any = np.float64, workers: int | None = None) -> np.ndarray:
+        """The next n points as an (n, d) array."""
+        n = check_int(n, "n", 0)
+        dt = check_dtype(dtype)
+        w = check_workers(workers)
+        self._check_room(n)
+        if n == 0:
+            return np.empty((0, self.d), dtype=dt)
+        out = self._gen.fill(self.num_generated, n, dt, w)
+        self.num_generated += n
+        return out
+
+    def fast_forward(self, n: int) -> "Engine":
+        """Skips the next n points."""
+        n = check_int(n, "n", 0)
+        self._check_room(n)
+        self.num_generated += n
+        return self
+
+    def reset(self) -> "Engine":
+        """Back to the first point (same randomization)."""
+        self.num_generated = 0
+        return self
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(d={self.d}, scramble={self.scramble!r}, seed={self.seed})"
+
+
+class Sobol(Engine):
+    """Sobol sequence, Joe-Kuo direction numbers (up to 21201 dims), Gray-code order.
+
+    scramble: True (SciPy's LMS + digital shift), False, or one of "none", "digital-shift",
+    "owen" (Burley 2020 hash-based nested scrambling), "lms". `bits` is 32 or 64;
+    `shuffle=True` adds Burley's nested index shuffle.
+
+    >>> from ldsample import Sobol
+    >>> Sobol(2, scramble=False).random_base2(2)
+    array([[0.  , 0.  ],
+           [0.5 , 0.5 ],
+           [0.75, 0.25],
+           [0.25, 0.75]])
+    """
+
+    _name = "sobol"
+    _scramble_true = "lms"
+
+    def __init__(self, d: int, *, scramble: bool | str = True, bits: int = 32, shuffle: bool = False,
+                 seed: int | None = None) -> None:
+        if bits not in (32, 64) or isinstance(bits, bool):
+            raise ValueError(f"bits must be 32 or 64; got {bits!r}")
+        if not isinstance(shuffle, bool):
+            raise TypeError("shuffle must be True or False")
+        super().__init__(d, scramble=scramble, seed=seed, bits=bits, shuffle=shuffle)
+        self.bits = bits
+
+    def random(self, n: int = 1, *, dtype: Any = np.float64, workers: int | None = None) -> np.ndarray:
+        n = check_int(n, "n", 0)
+        total = self.num_generated + n
+        if n and total & (total - 1):
+            if self.num_generated == 0:
+                msg = "The balance properties of Sobol' points require n to be a power of 2."
+            else:
+                msg = (f"The balance properties of Sobol' points require n to be a power of 2. "
+                       f"{self.num_generated} points have been previously generated, then: "
+                       f"{self.num_generated} + {n} = {total}.")
+            warnings.warn(msg, stacklevel=2)
+        return super().random(n, dtype=dtype, workers=workers)
+
+    def random_base2(self, m: int, *, dtype: Any = np.float64, workers: int | None = None) -> np.ndarray:
+        """The next 2^m points; the running total must stay a power of 2."""
+        m = check_int(m, "m", 0)
+        if m > self.bits:
+            raise ValueError(f"m must be <= bits={self.bits}; got {m}")
+        n = 1 << m
+        total = self.num_generated + n
+        if total & (total - 1):
+            raise ValueError(
+                f"The balance properties of Sobol' points require n to be a power of 2. "
+                f"{self.num_generated} points have been previously generated, then: "
+                f"{self.num_generated} + {n} = {total}. If you still want to do this, "
+                f"the function 'Sobol.random()' can be used."
+            )
+        return super().random(n, dtype=dtype, workers=workers)
+
+
+class Halton(Engine):
+    """Halton sequence in prime bases 2, 3, 5, ... (up to 100000 dims).
+
+    scramble: True (random digit permutations, as SciPy), False, or one of "none",
+    "digit-permutation", "owen", "cranley-patterson".
+
+    >>> from ldsample import Halton
+    >>> Halton(2, scramble=False).random(3)
+    array([[0.        , 0.        ],
+           [0.5       , 0.33333333],
+           [0.25      , 0.66666667]])
+    """
+
+    _name = "halton"
+    _scramble_true = "digit-permutation"
+
+
+class Random(Engine):
+    """Independent uniform points from PCG64; random access, so it forwards like the others.
+
+    >>> from ldsample import Random
+    >>> Random(3, seed=1).random(2).shape
+    (2, 3)
+    """
+
+    _name = "random"
+
+    def __init__(self, d: int, *, seed: int | None = None) -> None:
+        if seed is None:
+            seed = int(np.random.SeedSequence().generate_state(1, np.uint64)[0])
+        super().__init__(d, scramble="none", seed=seed)
+
+
+class AnsiRand(Engine):
+    """The paper's `rand()`: the ANSI C example LCG, points rand()/32768 (15-bit resolution).
+    `seed` is srand()'s argument (default 1, as in C).
+
+    >>> from ldsample import AnsiRand
+    >>> AnsiRand(1).random(3, dtype="uint32").ravel().tolist()
+    [16838, 5758, 10113]
+    """
+
+    _name = "ansi-rand"
+
+    def __init__(self, d: int, *, seed: int | None = None) -> None:
+        super().__init__(d, scramble="none", seed=1 if seed is None else seed)

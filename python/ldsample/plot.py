@@ -1,0 +1,59 @@
+"""Point-set figures in the style of the paper's Figs. 1-5: one unit square per (generator, N),
+optionally with the strata grid that the pattern is meant to fill."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_point_sets(
+    rows: Sequence[tuple[str, dict[int, np.ndarray]]],
+    out: str | Path,
+    *,
+    grid: bool = True,
+    title: str | None = None,
+) -> Path:
+    """Draws `rows` (label, {N: (N, 2) points}) as a grid of unit squares into a PNG."""
+    plt = _pyplot()
+    ns = sorted({n for _, sets in rows for n in sets})
+    fig, axes = plt.subplots(len(rows), len(ns), figsize=(2.6 * len(ns), 2.7 * len(rows)), squeeze=False)
+    for r, (label, sets) in enumerate(rows):
+        for c, n in enumerate(ns):
+            ax = axes[r][c]
+            ax.set_xlim(0, 1)
+            ax.set_ylim(0, 1)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            pts = sets.get(n)
+            if pts is None:
+                ax.axis("off")
+                continue
+            k = math.isqrt(n)
+            if grid and k * k == n:
+                for t in np.arange(1, k) / k:
+                    ax.axhline(t, color="0.85", lw=0.6, zorder=0)
+                    ax.axvline(t, color="0.85", lw=0.6, zorder=0)
+            ax.scatter(pts[:, 0], pts[:, 1], s=max(4.0, 60.0 / math.sqrt(n)), color="k", zorder=2, linewidths=0)
+            ax.set_title(f"{label}, N = {n}", fontsize=9)
+    if title:
+        fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
