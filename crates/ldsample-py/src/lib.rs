@@ -85,7 +85,7 @@ impl Generator {
         let shape = [n as usize, d];
         macro_rules! run {
             ($t:ty, $variant:ident) => {{
-                let mut buf: Vec<$t> = vec![Default::default(); len];
+                let mut buf: Vec<$t> = ldsample::alloc::zeroed(len);
                 let g = &self.inner;
                 py.allow_threads(|| with_workers(workers, || g.fill(start, Output::$variant(&mut buf))))
                     .map_err(to_py)?

@@ -4,8 +4,8 @@
 
 use crate::error::{Error, Result};
 use crate::parallel::par_rows;
-use crate::radical::{first_primes, Base, DigitPerm, Odometer};
-use crate::rng::{hash2, hash3, permute, u64_to_unit_f64};
+use crate::radical::{first_primes, Base, DigitPerm, LowTable, Odometer};
+use crate::rng::{hash2, hash3, mix64, permute, u64_to_unit_f64};
 use crate::scramble::owen64;
 use crate::word::FromUnit;
 
@@ -39,6 +39,19 @@ const PURPOSE_PERM: u64 = 0x5045_524d;
 const PURPOSE_OWEN_RAD: u64 = 0x4f57_4e52;
 const PURPOSE_CP: u64 = 0x4350;
 
+/// Owen-scrambled Halton and Hammersley points exist for indices below 2^32.
+pub const OWEN_CAPACITY: u64 = 1 << 32;
+
+/// Base-b digits in which indices below 2^32 can differ.
+fn owen_digits(b: u32) -> usize {
+    let (mut p, mut l) = (1u128, 0usize);
+    while p < OWEN_CAPACITY as u128 {
+        p *= b as u128;
+        l += 1;
+    }
+    l
+}
+
 /// Shifts x in [0,1) by s in [0,1) modulo 1, staying in [0,1).
 #[inline(always)]
 pub fn toroidal_shift(x: f64, s: f64) -> f64 {
@@ -59,6 +72,9 @@ pub struct Radical {
     bases: Vec<Base>,
     kind: RadicalKind,
     perms: Vec<DigitPerm>,
+    tables: Vec<LowTable>,
+    /// Owen: per radical dimension, one key per digit position (the last is the tail's).
+    owen_keys: Vec<Vec<u64>>,
     keys: Vec<u64>,
     shifts: Vec<f64>,
 }
@@ -93,7 +109,21 @@ impl Radical {
             _ => Vec::new(),
         };
         let shifts = (0..d).map(|j| u64_to_unit_f64(hash3(seed, PURPOSE_CP, j as u64))).collect();
-        Ok(Radical { name, d, fraction, bases, kind, perms, keys, shifts })
+        let tables = if kind == RadicalKind::Owen {
+            Vec::new()
+        } else {
+            bases.iter().enumerate().map(|(j, b)| LowTable::new(b, perms.get(j))).collect()
+        };
+        let owen_keys = if kind == RadicalKind::Owen {
+            bases
+                .iter()
+                .enumerate()
+                .map(|(j, b)| (0..=owen_digits(b.b)).map(|i| hash2(keys[j + fraction.is_some() as usize], i as u64)).collect())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        Ok(Radical { name, d, fraction, bases, kind, perms, tables, owen_keys, keys, shifts })
     }
 
     pub fn dim(&self) -> usize {
@@ -108,7 +138,7 @@ impl Radical {
         }
         self.bases
             .iter()
-            .map(|b| if b.b == 2 && self.kind == RadicalKind::Owen { u64::MAX } else { b.capacity })
+            .map(|b| if self.kind == RadicalKind::Owen { OWEN_CAPACITY.min(b.capacity) } else { b.capacity })
             .min()
             .unwrap_or(u64::MAX)
     }
@@ -146,23 +176,66 @@ impl Radical {
         }
     }
 
-    /// Owen-scrambled radical inverse of n in one base.
+    /// Owen-scrambled radical inverse of n in one base. Digit i is permuted by a permutation
+    /// keyed by (i, n mod b^i). Past the digits that indices below 2^32 can differ in, every
+    /// point's prefix is unique, so those digits are i.i.d. uniform: one hashed integer
+    /// supplies them exactly (in distribution).
     #[inline]
-    fn owen_value(base: &Base, key: u64, n: u64) -> f64 {
+    fn owen_value(base: &Base, keys: &[u64], n: u64) -> f64 {
         if base.b == 2 {
-            return u64_to_unit_f64(owen64(n.reverse_bits(), key));
+            return u64_to_unit_f64(owen64(n.reverse_bits(), keys[0]));
         }
         let b = base.b as u64;
+        // n < 2^32 here: q = floor(n / b) = mulhi(n, ceil(2^64 / b)) exactly
+        // (Lemire, Kaser, Kurz 2019, "Faster remainder by direct computation").
+        let magic = (u64::MAX / b).wrapping_add(1);
+        let l = keys.len() - 1;
         let (mut rest, mut prefix, mut pw, mut r) = (n, 0u64, 1u64, 0u64);
-        for i in 0..base.k {
-            let a = (rest % b) as u32;
-            rest /= b;
-            let v = permute(a, base.b, hash3(key, i as u64, prefix));
+        for (i, &key) in keys[..l].iter().enumerate() {
+            let q = ((rest as u128 * magic as u128) >> 64) as u64;
+            let a = (rest - q * b) as u32;
+            rest = q;
+            let v = permute(a, base.b, mix64(key ^ prefix));
             r += v as u64 * base.weights[i];
             prefix += a as u64 * pw;
             pw *= b;
         }
+        if l < base.k {
+            // positions l..K together are worth < b^(K-l) = weights[l-1] in the numerator
+            let span = base.weights[l - 1] as u128;
+            r += ((mix64(keys[l] ^ n) as u128 * span) >> 64) as u64;
+        }
         r as f64 / base.scale
+    }
+
+    /// Column `j` (a radical dimension) of m rows from index `first`, written with stride d:
+    /// the low digits come from a table, the high digits from an odometer stepped rarely.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn fill_column<T: FromUnit>(&self, base: &Base, j: usize, first: u64, col: &mut [T], d: usize, m: usize, shift: Option<f64>) {
+        let table = &self.tables[j];
+        let mut high = Odometer::from_position(base, self.perms.get(j), first / table.size, table.k);
+        let mut low = (first % table.size) as usize;
+        let mut hr = high.numerator();
+        let scale = base.scale;
+        let mut r = 0;
+        while r < m {
+            let run = (m - r).min(table.size as usize - low);
+            for (t, o) in table.t[low..low + run].iter().zip(col[r * d..].iter_mut().step_by(d)) {
+                let x = (hr + t) as f64 / scale;
+                *o = T::from_unit(match shift {
+                    None => x,
+                    Some(s) => toroidal_shift(x, s),
+                });
+            }
+            r += run;
+            low += run;
+            if low == table.size as usize {
+                low = 0;
+                high.step();
+                hr = high.numerator();
+            }
+        }
     }
 
     /// Points start..start+n into `out` (row-major n x d), in parallel.
@@ -180,28 +253,22 @@ impl Radical {
                         row[0] = T::from_unit(self.fraction_value(idx, total));
                     }
                     for (j, base) in self.bases.iter().enumerate() {
-                        row[j + off] = T::from_unit(Self::owen_value(base, self.keys[j + off], idx));
+                        row[j + off] = T::from_unit(Self::owen_value(base, &self.owen_keys[j], idx));
                     }
                 }
                 return;
             }
-            let mut odo: Vec<Odometer> = self
-                .bases
-                .iter()
-                .enumerate()
-                .map(|(j, b)| Odometer::new(b, self.perms.get(j), first))
-                .collect();
+            let m = rows.len() / d;
             let cp = self.kind == RadicalKind::CranleyPatterson;
-            for (r, row) in rows.chunks_exact_mut(d).enumerate() {
-                if let Some(total) = self.fraction {
+            if let Some(total) = self.fraction {
+                for r in 0..m {
                     let x = self.fraction_value(first + r as u64, total);
-                    row[0] = T::from_unit(if cp { toroidal_shift(x, self.shifts[0]) } else { x });
+                    rows[r * d] = T::from_unit(if cp { toroidal_shift(x, self.shifts[0]) } else { x });
                 }
-                for (j, o) in odo.iter_mut().enumerate() {
-                    let x = o.value();
-                    row[j + off] = T::from_unit(if cp { toroidal_shift(x, self.shifts[j + off]) } else { x });
-                    o.step();
-                }
+            }
+            for (j, base) in self.bases.iter().enumerate() {
+                let shift = if cp { Some(self.shifts[j + off]) } else { None };
+                self.fill_column(base, j, first, &mut rows[j + off..], d, m, shift);
             }
         });
         Ok(())
@@ -245,6 +312,18 @@ mod tests {
                     c[(p[r * 5 + 1] * 27.0) as usize] += 1;
                 }
                 assert!(c.iter().all(|&x| x == 1), "{kind:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn owen_digit_split_is_exact() {
+        // the reciprocal trick must equal true division for every base and edge index
+        for &b in &[3u64, 5, 7, 1031, 65537, 1_299_709] {
+            let magic = (u64::MAX / b).wrapping_add(1);
+            for n in [0u64, 1, b - 1, b, b + 1, (1 << 32) - 1, (1 << 32) - b, 123_456_789] {
+                let q = ((n as u128 * magic as u128) >> 64) as u64;
+                assert_eq!(q, n / b, "b={b} n={n}");
             }
         }
     }

@@ -5,6 +5,7 @@
 //! `baseline` / `poisson` (the generators), `scramble` (randomizers, kept separate from the
 //! sequences), `generator` (one entry point by name, used by the bindings and the CLI).
 
+pub mod alloc;
 pub mod baseline;
 pub mod directions;
 pub mod error;

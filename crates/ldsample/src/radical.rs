@@ -92,10 +92,12 @@ impl DigitPerm {
     }
 }
 
-/// The radical inverse of index n in one base, advanced one index at a time.
+/// The radical inverse of index n in one base, advanced one index at a time. It may cover
+/// only the digit positions lo..K (the index then counts in units of b^lo).
 pub struct Odometer<'a> {
     base: &'a Base,
     perm: Option<&'a DigitPerm>,
+    lo: usize,
     digits: Vec<u32>,
     vals: Vec<u32>,
     r: u64,
@@ -104,14 +106,20 @@ pub struct Odometer<'a> {
 impl<'a> Odometer<'a> {
     /// Positioned at index n (n < base.capacity).
     pub fn new(base: &'a Base, perm: Option<&'a DigitPerm>, n: u64) -> Self {
-        let mut digits = vec![0u32; base.k];
-        base.digits(n, &mut digits);
+        Self::from_position(base, perm, n, 0)
+    }
+
+    /// Covers digit positions lo..K; `high` is the index divided by b^lo.
+    pub fn from_position(base: &'a Base, perm: Option<&'a DigitPerm>, high: u64, lo: usize) -> Self {
+        let mut all = vec![0u32; base.k];
+        base.digits(high, &mut all);
+        let digits: Vec<u32> = all[..base.k - lo].to_vec();
         let vals: Vec<u32> = match perm {
             None => digits.clone(),
-            Some(p) => digits.iter().enumerate().map(|(i, &a)| p.apply(i, a, base.b)).collect(),
+            Some(p) => digits.iter().enumerate().map(|(i, &a)| p.apply(i + lo, a, base.b)).collect(),
         };
-        let r = vals.iter().zip(&base.weights).map(|(&v, &w)| v as u64 * w).sum();
-        Odometer { base, perm, digits, vals, r }
+        let r = vals.iter().zip(&base.weights[lo..]).map(|(&v, &w)| v as u64 * w).sum();
+        Odometer { base, perm, lo, digits, vals, r }
     }
 
     /// phi_b of the current index, correctly rounded, in [0, 1).
@@ -120,27 +128,71 @@ impl<'a> Odometer<'a> {
         self.r as f64 / self.base.scale
     }
 
+    /// The integer numerator R of the covered positions.
+    #[inline(always)]
+    pub fn numerator(&self) -> u64 {
+        self.r
+    }
+
     /// Moves to the next index.
     #[inline(always)]
     pub fn step(&mut self) {
         let b = self.base.b;
-        let mut i = 0;
-        while i < self.base.k {
+        for i in 0..self.digits.len() {
             let a = self.digits[i] + 1;
             let carry = a == b;
             let a = if carry { 0 } else { a };
             self.digits[i] = a;
             let v = match self.perm {
                 None => a,
-                Some(p) => p.apply(i, a, b),
+                Some(p) => p.apply(i + self.lo, a, b),
             };
-            self.r = self.r.wrapping_add((v as u64).wrapping_sub(self.vals[i] as u64).wrapping_mul(self.base.weights[i]));
+            let w = self.base.weights[i + self.lo];
+            self.r = self.r.wrapping_add((v as u64).wrapping_sub(self.vals[i] as u64).wrapping_mul(w));
             self.vals[i] = v;
             if !carry {
                 return;
             }
-            i += 1;
         }
+    }
+}
+
+/// The combined contribution of the lowest `k` digit positions for every low index a < b^k:
+/// `t[a] = sum_i val_i(digit_i(a)) * b^{K-1-i}`. A column fill then adds t[a] to the
+/// numerator of the higher positions and carries only once every b^k points.
+#[derive(Debug, Clone)]
+pub struct LowTable {
+    pub k: usize,
+    pub size: u64,
+    pub t: Vec<u64>,
+}
+
+/// Low tables hold at most this many entries per base.
+pub const LOW_TABLE_MAX: u64 = 1024;
+
+impl LowTable {
+    pub fn new(base: &Base, perm: Option<&DigitPerm>) -> Self {
+        let b = base.b as u64;
+        let mut k = 0usize;
+        let mut size = 1u64;
+        while size * b <= LOW_TABLE_MAX && k < base.k {
+            size *= b;
+            k += 1;
+        }
+        let t = (0..size)
+            .map(|a| {
+                let mut rest = a;
+                (0..k)
+                    .map(|i| {
+                        let dgt = (rest % b) as u32;
+                        rest /= b;
+                        let v = perm.map_or(dgt, |p| p.apply(i, dgt, base.b));
+                        v as u64 * base.weights[i]
+                    })
+                    .sum()
+            })
+            .collect();
+        LowTable { k, size, t }
     }
 }
 
@@ -177,6 +229,24 @@ mod tests {
             for n in 0..5000u64 {
                 assert_eq!(o.value(), radical_inverse(&base, n));
                 o.step();
+            }
+        }
+    }
+
+    #[test]
+    fn low_table_plus_high_odometer_equals_odometer() {
+        for &b in &[2u32, 3, 7, 1031] {
+            let base = Base::new(b);
+            let perm = DigitPerm { keys: (0..base.k as u64).map(|i| crate::rng::mix64(i + 3)).collect() };
+            for p in [None, Some(&perm)] {
+                let table = LowTable::new(&base, p);
+                let mut o = Odometer::new(&base, p, 0);
+                for n in 0..4000u64 {
+                    let high = Odometer::from_position(&base, p, n / table.size, table.k);
+                    let r = high.numerator() + table.t[(n % table.size) as usize];
+                    assert_eq!(r, o.numerator(), "b={b} n={n}");
+                    o.step();
+                }
             }
         }
     }

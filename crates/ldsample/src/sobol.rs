@@ -84,44 +84,107 @@ impl<W: Word> Sobol<W> {
     pub fn fill<T: FromWord<W>>(&self, start: u64, out: &mut [T]) -> Result<()> {
         let n = (out.len() / self.d) as u64;
         self.check_range(start, n)?;
-        match self.kind {
-            Base2Kind::None => self.fill_with(start, out, |_, x| x),
-            Base2Kind::DigitalShift | Base2Kind::Lms => {
-                let shifts: Vec<W> = self.keys.iter().map(|&k| W::from_u64(k)).collect();
-                self.fill_with(start, out, move |j, x| x ^ shifts[j])
+        let d = self.d;
+        // Keys repeated over a block of whole rows, so the scramble pass is one flat loop.
+        let rows_per_block = (BLOCK / d).max(1);
+        let block_keys: Vec<W> = (0..rows_per_block * d).map(|k| W::from_u64(self.keys[k % d])).collect();
+        par_rows(out, d, |first, rows| {
+            let mut words = vec![W::default(); rows_per_block * d];
+            let mut state = vec![W::default(); d];
+            let mut next = start + first;
+            if self.shuffle_key.is_none() {
+                self.state_at(next, &mut state);
             }
-            Base2Kind::Owen => self.fill_with(start, out, |j, x| owen_word::<W>(x, self.keys[j])),
-        }
+            for block in rows.chunks_mut(rows_per_block * d) {
+                let words = &mut words[..block.len()];
+                if self.shuffle_key.is_some() {
+                    for row in words.chunks_exact_mut(d) {
+                        self.state_at(self.shuffle_index(next), row);
+                        next += 1;
+                    }
+                } else {
+                    next = self.gray_run(next, &mut state, words);
+                }
+                scramble_store(self.kind, words, &block_keys[..block.len()], block);
+            }
+        });
         Ok(())
     }
 
-    fn fill_with<T: FromWord<W>, S: Fn(usize, W) -> W + Sync>(&self, start: u64, out: &mut [T], scr: S) {
+    /// Writes the unscrambled words of consecutive points into `words` (whole rows), stepping
+    /// `state` from index `i`; returns the next index.
+    #[inline]
+    fn gray_run(&self, i: u64, state: &mut [W], words: &mut [W]) -> u64 {
+        match self.d {
+            1 => self.gray_run_fixed::<1>(i, state, words),
+            2 => self.gray_run_fixed::<2>(i, state, words),
+            3 => self.gray_run_fixed::<3>(i, state, words),
+            4 => self.gray_run_fixed::<4>(i, state, words),
+            _ => self.gray_run_any(i, state, words),
+        }
+    }
+
+    /// `gray_run` for a dimension known at compile time: the state lives in registers.
+    #[inline(always)]
+    fn gray_run_fixed<const D: usize>(&self, mut i: u64, state: &mut [W], words: &mut [W]) -> u64 {
+        let mut st: [W; D] = state.try_into().expect("state has D words");
+        for row in words.chunks_exact_mut(D) {
+            let row: &mut [W; D] = row.try_into().expect("row has D words");
+            *row = st;
+            i += 1;
+            let k = (i.trailing_zeros() as usize).min(W::BITS as usize - 1);
+            let dirs: &[W; D] = self.v[k * D..(k + 1) * D].try_into().expect("D directions");
+            for j in 0..D {
+                st[j] ^= dirs[j];
+            }
+        }
+        state.copy_from_slice(&st);
+        i
+    }
+
+    fn gray_run_any(&self, mut i: u64, state: &mut [W], words: &mut [W]) -> u64 {
         let d = self.d;
-        par_rows(out, d, |first, rows| {
-            let mut state = vec![W::default(); d];
-            let first = start + first;
-            if self.shuffle_key.is_some() {
-                for (r, row) in rows.chunks_exact_mut(d).enumerate() {
-                    self.state_at(self.shuffle_index(first + r as u64), &mut state);
-                    for (j, (o, &s)) in row.iter_mut().zip(&state).enumerate() {
-                        *o = T::from_word(scr(j, s));
-                    }
-                }
-                return;
-            }
-            self.state_at(first, &mut state);
-            let mut i = first;
-            for row in rows.chunks_exact_mut(d) {
-                for (j, (o, &s)) in row.iter_mut().zip(&state).enumerate() {
-                    *o = T::from_word(scr(j, s));
-                }
-                i += 1;
-                // gray(i) differs from gray(i-1) in bit trailing_zeros(i)
-                let k = (i.trailing_zeros() as usize).min(W::BITS as usize - 1);
-                let dirs = &self.v[k * d..(k + 1) * d];
-                state.iter_mut().zip(dirs).for_each(|(s, &v)| *s ^= v);
-            }
-        });
+        for row in words.chunks_exact_mut(d) {
+            row.copy_from_slice(state);
+            i += 1;
+            // gray(i) differs from gray(i-1) in bit trailing_zeros(i)
+            let k = (i.trailing_zeros() as usize).min(W::BITS as usize - 1);
+            let dirs = &self.v[k * d..(k + 1) * d];
+            state.iter_mut().zip(dirs).for_each(|(s, &v)| *s ^= v);
+        }
+        i
+    }
+}
+
+/// Words per scramble block (whole rows of points).
+const BLOCK: usize = 512;
+
+/// Scrambles `words` with matching `keys` and stores them; dispatches to an AVX2 build of the
+/// same code where the CPU has it (integer ops and exact conversions: identical results).
+fn scramble_store<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { scramble_store_avx2(kind, words, keys, out) };
+        }
+    }
+    scramble_store_generic(kind, words, keys, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,bmi1,bmi2,popcnt")]
+unsafe fn scramble_store_avx2<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
+    scramble_store_generic(kind, words, keys, out)
+}
+
+#[inline(always)]
+fn scramble_store_generic<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
+    let it = out.iter_mut().zip(words.iter().zip(keys));
+    match kind {
+        Base2Kind::None => it.for_each(|(o, (&x, _))| *o = T::from_word(x)),
+        Base2Kind::DigitalShift | Base2Kind::Lms => it.for_each(|(o, (&x, &k))| *o = T::from_word(x ^ k)),
+        Base2Kind::Owen => it.for_each(|(o, (&x, &k))| *o = T::from_word(owen_word::<W>(x, k.to_u64()))),
     }
 }
 
