@@ -383,8 +383,13 @@ impl Generator {
         }
         let n = (out.len() / self.d) as u128;
         if start as u128 + n > self.capacity {
+            let hint = match self.built {
+                Built::Sobol32(_) => " (32-bit words; use bits=64 for a longer sequence)",
+                Built::Radical(_) if self.name == "halton" => " (exact digits / Owen scrambling limit)",
+                _ => "",
+            };
             return Err(Error::too_large(format!(
-                "{}: rows {start}..{} requested, but only {} exist",
+                "{}: rows {start}..{} requested, but only {} exist{hint}",
                 self.name,
                 start as u128 + n,
                 self.capacity

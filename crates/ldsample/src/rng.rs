@@ -29,33 +29,55 @@ pub fn u64_to_unit_f64(x: u64) -> f64 {
     (x >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
 }
 
-/// A pseudo-random permutation of [0, n) keyed by `key`, evaluated at `i` (cycle walking over a
-/// bijective mix on the smallest power-of-two domain that holds n). n must be >= 1 and <= 2^32.
+/// Domains up to this size are permuted by an exact Fisher-Yates shuffle.
+const SMALL_PERMUTATION: u32 = 64;
+
+/// A pseudo-random permutation of [0, n) keyed by `key`, evaluated at `i` (n >= 1).
+///
+/// For n <= 64 it is a Fisher-Yates shuffle driven by a SplitMix64 stream of `key`, so every
+/// one of the n! permutations is (up to 2^-64 bias) equally likely. Larger domains use cycle
+/// walking over four keyed bijective rounds on the smallest power-of-two domain holding n.
 #[inline]
 pub fn permute(i: u32, n: u32, key: u64) -> u32 {
     debug_assert!(i < n);
     if n <= 1 {
         return 0;
     }
+    if n <= SMALL_PERMUTATION {
+        return shuffle_small(i, n, key);
+    }
     let bits = 32 - (n - 1).leading_zeros();
     let mask: u64 = (1u64 << bits) - 1;
     let half = bits.div_ceil(2);
-    let k1 = key | 1;
-    let k2 = (key >> 32) & mask;
+    let rk = [mix64(key), mix64(key ^ 0x9e37_79b9_7f4a_7c15), mix64(key ^ 0x3c6e_f372_fe94_f82a), mix64(key ^ 0xdaa6_6d2c_7ddf_743f)];
     let mut x = i as u64;
     loop {
-        // Each step is a bijection on [0, 2^bits): xor-shift, add, odd multiply.
-        for _ in 0..2 {
-            x ^= x >> half;
-            x = x.wrapping_add(k2) & mask;
-            x = x.wrapping_mul(k1) & mask;
-            x ^= (x << 1) & mask & k2.rotate_left(7);
+        // each step is a bijection on [0, 2^bits): add, odd multiply, xor-shift
+        for k in rk {
+            x = x.wrapping_add(k) & mask;
+            x = x.wrapping_mul((k >> 32) | 1) & mask;
             x ^= x >> half;
         }
         if x < n as u64 {
             return x as u32;
         }
     }
+}
+
+/// The image of i under a Fisher-Yates shuffle of [0, n) keyed by `key` (n <= 64).
+#[inline]
+fn shuffle_small(i: u32, n: u32, key: u64) -> u32 {
+    let mut perm = [0u8; SMALL_PERMUTATION as usize];
+    for (k, p) in perm.iter_mut().enumerate().take(n as usize) {
+        *p = k as u8;
+    }
+    let mut state = key;
+    for k in (1..n as usize).rev() {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let j = ((mix64(state) as u128 * (k as u128 + 1)) >> 64) as usize;
+        perm.swap(k, j);
+    }
+    perm[i as usize] as u32
 }
 
 /// PCG64 (O'Neill 2014, XSL-RR 128/64): a 128-bit LCG with a permuted output.
@@ -163,6 +185,31 @@ mod tests {
                     seen[p] = true;
                 }
             }
+        }
+    }
+
+    /// Over many keys, every permutation of a tiny domain appears about equally often, and
+    /// each element goes to each place about 1/n of the time in a larger one.
+    #[test]
+    fn permute_is_close_to_uniform() {
+        let mut counts = std::collections::HashMap::new();
+        let keys = 60_000u64;
+        for key in 0..keys {
+            let p: Vec<u32> = (0..3).map(|a| permute(a, 3, mix64(key))).collect();
+            *counts.entry(p).or_insert(0u32) += 1;
+        }
+        assert_eq!(counts.len(), 6);
+        assert!(counts.values().all(|&c| (c as f64 - keys as f64 / 6.0).abs() < 400.0), "{counts:?}");
+        for &n in &[5u32, 131, 1031] {
+            let mut at_zero = vec![0u32; n as usize];
+            let trials = 200 * n as u64;
+            for key in 0..trials {
+                at_zero[permute(0, n, mix64(key + 17)) as usize] += 1;
+            }
+            let expect = trials as f64 / n as f64;
+            let chi2: f64 = at_zero.iter().map(|&c| (c as f64 - expect).powi(2) / expect).sum();
+            // chi-square with n-1 degrees of freedom: mean n-1, sd sqrt(2(n-1))
+            assert!(chi2 < (n - 1) as f64 + 6.0 * (2.0 * (n - 1) as f64).sqrt(), "n={n} chi2={chi2}");
         }
     }
 
