@@ -272,7 +272,7 @@ impl Generator {
             return Err(Error::invalid(format!("{name}: d must be >= 1")));
         }
         if d > info.max_dim {
-            return Err(Error::invalid(format!("{name}: d={d} is above the maximum of {}", info.max_dim)));
+            return Err(Error::invalid(format!("{name}: d={d} is above the maximum; allowed 1..={}", info.max_dim)));
         }
         if !info.randomizations.contains(&scramble) {
             return Err(Error::unknown(format!(

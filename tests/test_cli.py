@@ -1,0 +1,70 @@
+"""The command line: output formats, plots, errors as one line with exit status 2."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import ldsample
+
+
+def run(*args, ok=True):
+    proc = subprocess.run([sys.executable, "-m", "ldsample.cli", *args], capture_output=True, text=True)
+    if ok:
+        assert proc.returncode == 0, proc.stderr
+    return proc
+
+
+def test_points_txt_round_trips_exactly():
+    out = run("points", "sobol", "-n", "64", "-d", "3", "--scramble", "owen", "--seed", "5").stdout
+    got = np.array([[float(t) for t in line.split(" ")] for line in out.splitlines()])
+    assert np.array_equal(got, ldsample.points("sobol", 64, 3, scramble="owen", seed=5))
+
+
+def test_points_csv_npy_and_params(tmp_path):
+    csv = run("points", "sobol", "-n", "4", "--format", "csv").stdout.splitlines()
+    assert csv[0] == "x0,x1" and csv[2] == "0.5,0.5"
+    f = tmp_path / "p.npy"
+    run("points", "poisson-disk", "-n", "50", "--param", "method=bridson", "--param", "radius=0.05", "--seed", "2", "--format", "npy", "-o", str(f))
+    assert np.load(f).shape == (50, 2)
+    w = run("points", "ansi-rand", "-n", "3", "-d", "1", "--dtype", "uint32").stdout.split()
+    assert w == ["16838", "5758", "10113"]
+
+
+def test_plot_writes_png(tmp_path):
+    f = tmp_path / "figs.png"
+    out = run("plot", "sobol", "jittered", "hammersley", "-n", "16", "64", "-o", str(f)).stdout
+    assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert str(f) in out
+
+
+def test_list_names_everything():
+    out = run("list").stdout
+    for g in ldsample.generator_names():
+        assert g in out
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["points", "nope", "-n", "4"], "unknown generator 'nope'"),
+    (["points", "sobol", "-n", "-3"], "expected an integer >= 0"),
+    (["points", "sobol", "-n", "4", "--scramble", "x"], "allowed: none"),
+    (["points", "jittered", "-n", "50"], "nearest valid sizes"),
+    (["points", "sobol", "-n", "4", "--param", "bits"], "key=value"),
+    (["points", "sobol", "-n", "4", "--format", "npy"], "needs -o"),
+    (["plot", "sobol", "-o", "x.jpg"], ".png"),
+    (["frobnicate"], "invalid choice"),
+])
+def test_user_errors_are_one_line_exit_2(args, needle):
+    proc = run(*args, ok=False)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_reproduce_tiny(tmp_path):
+    out = run("reproduce", "--tiny", "--out", str(tmp_path / "r")).stdout
+    assert "report written to" in out
+    assert (tmp_path / "r" / "figures" / "point_sets.png").exists()
+    assert (tmp_path / "r" / "summary.json").exists()

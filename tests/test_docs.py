@@ -1,0 +1,16 @@
+"""The docstring examples run and print what they say."""
+
+import doctest
+import importlib
+
+import pytest
+
+MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy"]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name):
+    module = importlib.import_module(name)
+    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.failed == 0
+    assert name == "ldsample.scipy" or result.attempted > 0
