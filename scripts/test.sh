@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Every test: installs the package with its test extras (builds the Rust extension), then
+# runs the Rust core's tests and the Python suite. Exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
+cargo test -p ldsample --quiet
+python3 -m pytest -q
