@@ -29,9 +29,10 @@ def plot_point_sets(
     """Draws `rows` (label, {N: (N, 2) points}) as a grid of unit squares into a PNG."""
     plt = _pyplot()
     ns = sorted({n for _, sets in rows for n in sets})
-    fig, axes = plt.subplots(len(rows), len(ns), figsize=(2.6 * len(ns), 2.7 * len(rows)), squeeze=False)
-    for r, (label, sets) in enumerate(rows):
-        for c, n in enumerate(ns):
+    # generators across, sizes down, as the paper's figures pair N = 16 and 64
+    fig, axes = plt.subplots(len(ns), len(rows), figsize=(2.3 * len(rows), 2.9 * len(ns) + 0.6), squeeze=False)
+    for c, (label, sets) in enumerate(rows):
+        for r, n in enumerate(ns):
             ax = axes[r][c]
             ax.set_xlim(0, 1)
             ax.set_ylim(0, 1)
@@ -48,10 +49,10 @@ def plot_point_sets(
                     ax.axhline(t, color="0.85", lw=0.6, zorder=0)
                     ax.axvline(t, color="0.85", lw=0.6, zorder=0)
             ax.scatter(pts[:, 0], pts[:, 1], s=max(4.0, 60.0 / math.sqrt(n)), color="k", zorder=2, linewidths=0)
-            ax.set_title(f"{label}, N = {n}", fontsize=9)
+            ax.set_title(f"{label}\nN = {n}", fontsize=8)
     if title:
         fig.suptitle(title, fontsize=11)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.93 if title else 1))
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)
