@@ -164,11 +164,27 @@ const BLOCK: usize = 512;
 fn scramble_store<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
     #[cfg(target_arch = "x86_64")]
     {
+        if kind == Base2Kind::Owen
+            && std::is_x86_feature_detected!("avx512bw")
+            && std::is_x86_feature_detected!("avx512vl")
+            && std::is_x86_feature_detected!("gfni")
+        {
+            // SAFETY: the CPU supports these features, checked just above.
+            return unsafe { scramble_store_avx512(kind, words, keys, out) };
+        }
         if std::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
             return unsafe { scramble_store_avx2(kind, words, keys, out) };
         }
     }
+    scramble_store_generic(kind, words, keys, out)
+}
+
+/// With GFNI the compiler reverses bits in a byte with one instruction, which is most of the
+/// cost of the Owen hash.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512dq,gfni,avx2,bmi1,bmi2,popcnt")]
+unsafe fn scramble_store_avx512<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
     scramble_store_generic(kind, words, keys, out)
 }
 
@@ -253,6 +269,25 @@ mod tests {
         a.fill(0, &mut pa).unwrap();
         b.fill(0, &mut pb).unwrap();
         assert!(pa.iter().zip(&pb).all(|(&x, &y)| x as u64 == y >> 32));
+    }
+
+    /// The SIMD builds chosen at run time give the same bits as the portable code.
+    #[test]
+    fn dispatched_kernels_equal_portable_code() {
+        let words: Vec<u32> = (0..4099u64).map(|i| crate::rng::mix64(i) as u32).collect();
+        let keys: Vec<u32> = (0..4099u64).map(|i| crate::rng::mix64(i + 99) as u32).collect();
+        let words64: Vec<u64> = (0..4099u64).map(crate::rng::mix64).collect();
+        let keys64: Vec<u64> = (0..4099u64).map(|i| crate::rng::mix64(i ^ 5)).collect();
+        for kind in [Base2Kind::None, Base2Kind::DigitalShift, Base2Kind::Owen, Base2Kind::Lms] {
+            let (mut a, mut b) = (vec![0.0f64; words.len()], vec![0.0f64; words.len()]);
+            scramble_store(kind, &words, &keys, &mut a);
+            scramble_store_generic(kind, &words, &keys, &mut b);
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{kind:?}");
+            let (mut a, mut b) = (vec![0.0f32; words.len()], vec![0.0f32; words.len()]);
+            scramble_store(kind, &words64, &keys64, &mut a);
+            scramble_store_generic(kind, &words64, &keys64, &mut b);
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{kind:?} u64");
+        }
     }
 
     #[test]
