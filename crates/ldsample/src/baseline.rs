@@ -49,19 +49,9 @@ const ANSI_C: u32 = 12_345;
 
 impl AnsiRand {
     /// The LCG state after `k` calls from `seed` (O(log k) affine powering).
-    pub fn state_after(seed: u32, mut k: u64) -> u32 {
-        let (mut am, mut ac) = (1u32, 0u32);
-        let (mut m, mut c) = (ANSI_A, ANSI_C);
-        while k > 0 {
-            if k & 1 == 1 {
-                am = am.wrapping_mul(m);
-                ac = ac.wrapping_mul(m).wrapping_add(c);
-            }
-            c = m.wrapping_add(1).wrapping_mul(c);
-            m = m.wrapping_mul(m);
-            k >>= 1;
-        }
-        am.wrapping_mul(seed).wrapping_add(ac)
+    pub fn state_after(seed: u32, k: u64) -> u32 {
+        let (mult, plus) = crate::rng::lcg_jump(ANSI_A as u128, ANSI_C as u128, k as u128);
+        (mult as u32).wrapping_mul(seed).wrapping_add(plus as u32)
     }
 
     /// Raw `rand()` values 0..=32767, call i*d + j for coordinate j of point i.

@@ -80,6 +80,24 @@ fn shuffle_small(i: u32, n: u32, key: u64) -> u32 {
     perm[i as usize] as u32
 }
 
+/// The affine map (A, C) with x_{k+delta} = A x_k + C (mod 2^128) for the LCG
+/// x -> mult x + inc, in O(log delta) (Brown 1994, "Random number generation with arbitrary
+/// strides"). Truncated, it is also the jump of the same LCG modulo 2^32 or 2^64.
+pub fn lcg_jump(mult: u128, inc: u128, mut delta: u128) -> (u128, u128) {
+    let (mut acc_mult, mut acc_plus) = (1u128, 0u128);
+    let (mut cur_mult, mut cur_plus) = (mult, inc);
+    while delta > 0 {
+        if delta & 1 == 1 {
+            acc_mult = acc_mult.wrapping_mul(cur_mult);
+            acc_plus = acc_plus.wrapping_mul(cur_mult).wrapping_add(cur_plus);
+        }
+        cur_plus = cur_mult.wrapping_add(1).wrapping_mul(cur_plus);
+        cur_mult = cur_mult.wrapping_mul(cur_mult);
+        delta >>= 1;
+    }
+    (acc_mult, acc_plus)
+}
+
 /// PCG64 (O'Neill 2014, XSL-RR 128/64): a 128-bit LCG with a permuted output.
 /// It can jump to any position in O(log n), which gives random access by index.
 #[derive(Clone, Debug)]
@@ -121,21 +139,10 @@ impl Pcg64 {
         u64_to_unit_f64(self.next_u64())
     }
 
-    /// Jump ahead by `delta` outputs in O(log delta) (Brown 1994, "Random number generation
-    /// with arbitrary strides").
-    pub fn advance(&mut self, mut delta: u128) {
-        let (mut acc_mult, mut acc_plus) = (1u128, 0u128);
-        let (mut cur_mult, mut cur_plus) = (PCG_MULT, self.inc);
-        while delta > 0 {
-            if delta & 1 == 1 {
-                acc_mult = acc_mult.wrapping_mul(cur_mult);
-                acc_plus = acc_plus.wrapping_mul(cur_mult).wrapping_add(cur_plus);
-            }
-            cur_plus = cur_mult.wrapping_add(1).wrapping_mul(cur_plus);
-            cur_mult = cur_mult.wrapping_mul(cur_mult);
-            delta >>= 1;
-        }
-        self.state = acc_mult.wrapping_mul(self.state).wrapping_add(acc_plus);
+    /// Jump ahead by `delta` outputs in O(log delta).
+    pub fn advance(&mut self, delta: u128) {
+        let (mult, plus) = lcg_jump(PCG_MULT, self.inc, delta);
+        self.state = mult.wrapping_mul(self.state).wrapping_add(plus);
     }
 
     /// The generator positioned at output `index` of (seed, stream).
