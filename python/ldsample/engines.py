@@ -30,7 +30,7 @@ class Engine:
             raise TypeError(f"scramble must be a bool or a randomization name; got {type(scramble).__name__}")
         self.scramble = scramble
         self.seed = check_seed(seed)
-        if self.seed is None and scramble != "none":
+        if self.seed is None:  # fresh entropy, kept so the engine's stream stays one stream
             self.seed = int(np.random.SeedSequence().generate_state(1, np.uint64)[0])
         self.params = params
         self._gen = _core.Generator(self._name, self.d, scramble, self.seed, None, params)
@@ -156,8 +156,6 @@ class Random(Engine):
     _name = "random"
 
     def __init__(self, d: int, *, seed: int | None = None) -> None:
-        if seed is None:
-            seed = int(np.random.SeedSequence().generate_state(1, np.uint64)[0])
         super().__init__(d, scramble="none", seed=seed)
 
 
