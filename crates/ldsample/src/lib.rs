@@ -8,12 +8,16 @@
 pub mod alloc;
 pub mod baseline;
 pub mod directions;
+pub mod discrepancy;
 pub mod error;
 pub mod factor;
+pub mod fft;
 pub mod gf2;
 pub mod gfsr;
+pub mod gfsr_set;
 pub mod generator;
 pub mod halton;
+pub mod lattice;
 pub mod limits;
 pub mod parallel;
 pub mod poisson;

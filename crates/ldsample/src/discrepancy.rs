@@ -1,0 +1,273 @@
+//! Exact star discrepancy in one and two dimensions (anchored boxes [0, x)).
+//!
+//! D*_N = sup over boxes B = [0, x) of |#(P in B)/N - vol(B)|. The supremum is attained on the
+//! critical grid ({x_k} u {1}) x ({y_k} u {1}): closed boxes [0, x] give the excess
+//! count/N - xy, open boxes [0, x) the deficit xy - count/N. The 2D routine sweeps x over the
+//! distinct point coordinates and keeps, for every critical y, the count of points already
+//! passed below it: O(N * distinct x) time, O(N) memory, and vectorised inner loops.
+
+use crate::error::{Error, Result};
+
+/// Where D* is attained: the box [0, x) x [0, y) (closed or open) and which side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StarResult {
+    /// D*_N, in [0, 1].
+    pub value: f64,
+    /// The corner of the extremal box.
+    pub corner: [f64; 2],
+    /// True when the box is closed and holds too many points (count/N - vol).
+    pub closed: bool,
+}
+
+fn check_unit(points: &[f64]) -> Result<()> {
+    if let Some((i, x)) = points.iter().enumerate().find(|(_, x)| !(0.0..=1.0).contains(*x)) {
+        return Err(Error::invalid(format!("point coordinate {i} is {x}; star discrepancy needs every coordinate in [0, 1]")));
+    }
+    Ok(())
+}
+
+/// Exact D* of n points in [0,1] (closed form over the sorted coordinates).
+pub fn star_1d(x: &[f64]) -> Result<StarResult> {
+    check_unit(x)?;
+    if x.is_empty() {
+        return Err(Error::invalid("star discrepancy needs at least one point"));
+    }
+    let mut s = x.to_vec();
+    s.sort_by(|a, b| a.total_cmp(b));
+    let n = s.len() as f64;
+    let mut best = StarResult { value: 0.0, corner: [0.0, 1.0], closed: false };
+    let mut i = 0;
+    while i < s.len() {
+        let v = s[i];
+        let below = i; // points < v
+        let mut j = i;
+        while j < s.len() && s[j] == v {
+            j += 1;
+        }
+        let open = v - below as f64 / n;
+        let closed = j as f64 / n - v;
+        if open > best.value {
+            best = StarResult { value: open, corner: [v, 1.0], closed: false };
+        }
+        if closed > best.value {
+            best = StarResult { value: closed, corner: [v, 1.0], closed: true };
+        }
+        i = j;
+    }
+    // the box [0, 1) itself
+    let below_one = s.iter().filter(|&&v| v < 1.0).count() as f64;
+    if 1.0 - below_one / n > best.value {
+        best = StarResult { value: 1.0 - below_one / n, corner: [1.0, 1.0], closed: false };
+    }
+    Ok(best)
+}
+
+/// Exact D* of n points in [0,1]^2 given as row-major (x, y) pairs.
+pub fn star_2d(xy: &[f64]) -> Result<StarResult> {
+    star_2d_strided(xy, 1)
+}
+
+/// Exact D* in 2D, or a lower bound evaluating only every `stride`-th distinct x (stride 1:
+/// exact). The bound is the maximum over a subset of the critical boxes, so it never exceeds D*.
+pub fn star_2d_strided(xy: &[f64], stride: usize) -> Result<StarResult> {
+    if xy.len() % 2 != 0 || xy.is_empty() {
+        return Err(Error::invalid(format!("2D star discrepancy needs (n, 2) points, n >= 1; got {} values", xy.len())));
+    }
+    check_unit(xy)?;
+    let n = xy.len() / 2;
+    let inv_n = 1.0 / n as f64;
+    // critical y values: distinct point y's plus 1
+    let mut ys: Vec<f64> = xy.chunks_exact(2).map(|p| p[1]).collect();
+    ys.push(1.0);
+    ys.sort_by(|a, b| a.total_cmp(b));
+    ys.dedup();
+    let m = ys.len();
+    // points by x, each with the rank of its y
+    let mut pts: Vec<(f64, usize)> = xy
+        .chunks_exact(2)
+        .map(|p| (p[0], ys.partition_point(|&v| v < p[1])))
+        .collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // below[j] = #(points passed with y <= ys[j]); added[j] collects a group's increments
+    let mut below = vec![0u32; m];
+    let mut added = vec![0u32; m];
+    let mut best = StarResult { value: 0.0, corner: [0.0, 0.0], closed: false };
+    let mut i = 0;
+    let mut group = 0usize;
+    let mut pending = false;
+    let mut xs_stops: Vec<f64> = Vec::new();
+    {
+        let mut k = 0;
+        while k < n {
+            let v = pts[k].0;
+            xs_stops.push(v);
+            while k < n && pts[k].0 == v {
+                k += 1;
+            }
+        }
+        if xs_stops.last() != Some(&1.0) {
+            xs_stops.push(1.0);
+        }
+    }
+    for &x in &xs_stops {
+        let evaluate = stride <= 1 || group % stride == 0 || x == 1.0;
+        group += 1;
+        // points with coordinate < x are all in `below` (after flushing pending additions)
+        if evaluate && pending {
+            flush(&mut below, &mut added);
+            pending = false;
+        }
+        if evaluate {
+            // open boxes [0, x) x [0, ys[j]): count = below[j - 1]
+            let (mut v, mut at) = (f64::NEG_INFINITY, 0);
+            let mut prev = 0u32;
+            for (j, (&c, &y)) in below.iter().zip(&ys).enumerate() {
+                let d = x * y - prev as f64 * inv_n;
+                if d > v {
+                    v = d;
+                    at = j;
+                }
+                prev = c;
+            }
+            if v > best.value {
+                best = StarResult { value: v, corner: [x, ys[at]], closed: false };
+            }
+        }
+        // pass the points with coordinate x
+        while i < n && pts[i].0 == x {
+            added[pts[i].1] += 1;
+            pending = true;
+            i += 1;
+        }
+        if evaluate {
+            if pending {
+                flush(&mut below, &mut added);
+                pending = false;
+            }
+            let (mut v, mut at) = (f64::NEG_INFINITY, 0);
+            for (j, (&c, &y)) in below.iter().zip(&ys).enumerate() {
+                let d = c as f64 * inv_n - x * y;
+                if d > v {
+                    v = d;
+                    at = j;
+                }
+            }
+            if v > best.value {
+                best = StarResult { value: v, corner: [x, ys[at]], closed: true };
+            }
+        }
+    }
+    Ok(best)
+}
+
+/// The `keep` candidates of least exact 2D star discrepancy, best first (ties by `tie`).
+///
+/// Branch and bound: a lower bound (the discrepancy over every `stride`-th critical x) is
+/// computed for all, then exact values in increasing bound order until the next bound exceeds
+/// the keep-th best exact value, so the result equals an exhaustive exact search.
+pub fn least_star<C, P, T>(cands: &[C], points: P, stride: usize, keep: usize, tie: T, progress: &(dyn Fn(usize, usize) + Sync)) -> Vec<(C, f64)>
+where
+    C: Copy + Send + Sync,
+    P: Fn(C) -> Vec<f64> + Sync,
+    T: Fn(&C, &C) -> std::cmp::Ordering,
+{
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let keep = keep.max(1);
+    let total = cands.len();
+    let done = AtomicUsize::new(0);
+    let mut bounded: Vec<(f64, C)> = cands
+        .par_iter()
+        .map(|&c| {
+            let lb = star_2d_strided(&points(c), stride).map(|r| r.value).unwrap_or(f64::INFINITY);
+            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if k % 256 == 0 || k == total {
+                progress(k, total);
+            }
+            (lb, c)
+        })
+        .collect();
+    bounded.sort_by(|a, b| a.0.total_cmp(&b.0).then(tie(&a.1, &b.1)));
+    let mut exact: Vec<(C, f64)> = Vec::new();
+    let batch = rayon::current_num_threads().max(1) * 4;
+    let mut next = 0;
+    while next < bounded.len() {
+        if exact.len() >= keep && bounded[next].0 > exact[keep - 1].1 {
+            break;
+        }
+        let end = (next + batch).min(bounded.len());
+        let new: Vec<(C, f64)> = bounded[next..end]
+            .par_iter()
+            .map(|&(lb, c)| {
+                let v = if stride <= 1 { lb } else { star_2d(&points(c)).map(|r| r.value).unwrap_or(f64::INFINITY) };
+                (c, v)
+            })
+            .collect();
+        exact.extend(new);
+        exact.sort_by(|a, b| a.1.total_cmp(&b.1).then(tie(&a.0, &b.0)));
+        exact.truncate(keep);
+        next = end;
+    }
+    exact
+}
+
+/// below[j] += sum_{r <= j} added[r]; added is cleared.
+fn flush(below: &mut [u32], added: &mut [u32]) {
+    let mut run = 0u32;
+    for (b, a) in below.iter_mut().zip(added.iter_mut()) {
+        run += *a;
+        *a = 0;
+        *b += run;
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// O(n^3) reference over the critical grid.
+    pub fn brute_2d(xy: &[f64]) -> f64 {
+        let n = xy.len() / 2;
+        let mut xs: Vec<f64> = xy.chunks(2).map(|p| p[0]).chain([1.0]).collect();
+        let mut ys: Vec<f64> = xy.chunks(2).map(|p| p[1]).chain([1.0]).collect();
+        xs.sort_by(f64::total_cmp);
+        ys.sort_by(f64::total_cmp);
+        let mut best: f64 = 0.0;
+        for &a in &xs {
+            for &b in &ys {
+                let c = xy.chunks(2).filter(|p| p[0] <= a && p[1] <= b).count() as f64 / n as f64;
+                let o = xy.chunks(2).filter(|p| p[0] < a && p[1] < b).count() as f64 / n as f64;
+                best = best.max(c - a * b).max(a * b - o);
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn matches_brute_force_with_ties_duplicates_and_zeros() {
+        let mut g = crate::rng::Pcg64::new(4, 0);
+        for trial in 0..300 {
+            let n = 1 + trial % 23;
+            let grid = [0u64, 4, 16, 1 << 30][trial % 4];
+            let xy: Vec<f64> = (0..2 * n)
+                .map(|_| if grid == 0 { g.next_f64() } else { g.below(grid + 1) as f64 / grid as f64 })
+                .collect();
+            let r = star_2d(&xy).unwrap();
+            let b = brute_2d(&xy);
+            assert!((r.value - b).abs() < 1e-15, "trial {trial}: {} vs {b}", r.value);
+            for s in [2, 3, 7] {
+                assert!(star_2d_strided(&xy, s).unwrap().value <= r.value + 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn one_dimension_closed_form() {
+        // n equispaced midpoints: D* = 1/(2n)
+        let x: Vec<f64> = (0..10).map(|i| (i as f64 + 0.5) / 10.0).collect();
+        assert!((star_1d(&x).unwrap().value - 0.05).abs() < 1e-15);
+        assert_eq!(star_1d(&[0.0]).unwrap().value, 1.0);
+        assert!(star_1d(&[1.5]).is_err());
+        assert!(star_2d(&[0.5, f64::NAN]).is_err());
+    }
+}
