@@ -68,3 +68,12 @@ def test_reproduce_tiny(tmp_path):
     assert "report written to" in out
     assert (tmp_path / "r" / "figures" / "point_sets.png").exists()
     assert (tmp_path / "r" / "summary.json").exists()
+
+
+def test_search_commands():
+    out = run("search", "lattice", "-n", "64", "--criterion", "star", "--keep", "2", "--quiet").stdout
+    assert "1,29" in out and "1,53" in out
+    out = run("search", "gfsr", "-n", "16", "--keep", "1", "--quiet").stdout
+    assert "x^4 + x + 1" in out and "poly=19 --param delay=2" in out
+    bad = run("search", "gfsr", "-n", "100", ok=False)
+    assert bad.returncode == 2 and "power of two" in bad.stderr

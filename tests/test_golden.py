@@ -24,12 +24,25 @@ GOLDEN = [
     ('jittered', 'none', [['0x1.21118c4d3afe5p-2', '0x1.0bd20931dc1d9p-2'], ['0x1.476f7f61735cep-1', '0x1.ca4c6cc0912cbp-2'], ['0x1.671a0d0ea2f73p-2', '0x1.025060ced0de2p-1'], ['0x1.2ac8412cea872p-1', '0x1.471af3d8e4c5ap-1']]),
     ('n-rooks', 'none', [['0x1.484463134ebf9p-1', '0x1.c2f4824c77076p-1'], ['0x1.1dbdfd85cd73ap-4', '0x1.e526366048966p-2'], ['0x1.d9c68343a8bddp-1', '0x1.01283067686f1p-1'], ['0x1.2ac8412cea872p-2', '0x1.1c6bcf6393168p-4']]),
     ('poisson-disk', 'none', [['0x1.dc0e824a57f76p-1', '0x1.74618a74021e1p-1'], ['0x1.969acc92659dfp-1', '0x1.aa0885e91b7d4p-3'], ['0x1.c675b9dc3c528p-3', '0x1.5ddba7a27d528p-4'], ['0x1.06d7d734df76bp-1', '0x1.5ae57397b2abbp-1']]),
+    ('gfsr', 'none', [['0x1.ab643cb800000p-1', '0x1.813bac2400000p-2'], ['0x1.632e0a1400000p-2', '0x1.6c0dc34400000p-1'], ['0x1.3993052000000p-1', '0x1.9b5e57ec00000p-1'], ['0x1.3e8a45d000000p-3', '0x1.29349b8600000p-1']]),
+    ('gfsr-set', 'none', [['0x0.0p+0', '0x0.0p+0'], ['0x1.4000000000000p-1', '0x1.0000000000000p-4'], ['0x1.0000000000000p-4', '0x1.4000000000000p-2'], ['0x1.4000000000000p-2', '0x1.0000000000000p-3']]),
+    ('gfsr-set', 'digital-shift', [['0x1.7d033c3800000p-1', '0x1.49e2c10a00000p-1'], ['0x1.e819e1c000000p-4', '0x1.69e2c10a00000p-1'], ['0x1.5d033c3800000p-1', '0x1.e9e2c10a00000p-1'], ['0x1.dd033c3800000p-1', '0x1.09e2c10a00000p-1']]),
+    ('gfsr-set', 'owen', [['0x1.427abd8000000p-3', '0x1.db93a50400000p-1'], ['0x1.c1345b3c00000p-1', '0x1.fd5c8d8e00000p-1'], ['0x1.f5e94da800000p-3', '0x1.4afa21b800000p-1'], ['0x1.02a2f31000000p-2', '0x1.a0a9376e00000p-1']]),
+    ('lattice', 'none', [['0x0.0p+0', '0x0.0p+0'], ['0x1.0000000000000p-2', '0x1.0000000000000p-2'], ['0x1.0000000000000p-1', '0x1.0000000000000p-1'], ['0x1.8000000000000p-1', '0x1.8000000000000p-1']]),
+    ('lattice', 'cranley-patterson', [['0x1.0648e5c38320cp-1', '0x1.81c659e8aa59ep-1'], ['0x1.8648e5c38320cp-1', '0x1.c659e8aa59e00p-9'], ['0x1.923970e0c8300p-7', '0x1.038cb3d154b3cp-2'], ['0x1.0c91cb8706418p-2', '0x1.01c659e8aa59ep-1']]),
+    ('fibonacci', 'none', [['0x0.0p+0', '0x0.0p+0'], ['0x1.3b13b13b13b14p-4', '0x1.3b13b13b13b14p-1'], ['0x1.3b13b13b13b14p-3', '0x1.d89d89d89d89ep-3'], ['0x1.d89d89d89d89ep-3', '0x1.b13b13b13b13bp-1']]),
+    ('fibonacci', 'cranley-patterson', [['0x1.0648e5c38320cp-1', '0x1.81c659e8aa59ep-1'], ['0x1.2dab5beae596ep-1', '0x1.79b416477c164p-2'], ['0x1.550dd212480d1p-1', '0x1.f7edbc5ed1bc6p-1'], ['0x1.7c704839aa834p-1', '0x1.33016d99e56d8p-1']]),
+    ('lattice-sequence', 'none', [['0x0.0p+0', '0x0.0p+0'], ['0x1.0000000000000p-1', '0x1.0000000000000p-1'], ['0x1.0000000000000p-2', '0x1.8000000000000p-1'], ['0x1.8000000000000p-1', '0x1.0000000000000p-2']]),
+    ('lattice-sequence', 'cranley-patterson', [['0x1.0648e5c38320cp-1', '0x1.81c659e8aa59ep-1'], ['0x1.923970e0c8300p-7', '0x1.038cb3d154b3cp-2'], ['0x1.8648e5c38320cp-1', '0x1.01c659e8aa59ep-1'], ['0x1.0c91cb8706418p-2', '0x1.c659e8aa59e00p-9']]),
 ]
+
+# point sets whose size must be a power of two or a Fibonacci number
+SIZES = {"gfsr-set": 16, "fibonacci": 13}
 
 
 @pytest.mark.parametrize("name,scramble,rows", GOLDEN, ids=[f"{g[0]}-{g[1]}" for g in GOLDEN])
 def test_golden(name, scramble, rows):
-    got = ldsample.points(name, 4, 2, scramble=scramble, seed=7).tolist()
+    got = ldsample.points(name, SIZES.get(name, 4), 2, scramble=scramble, seed=7)[:4].tolist()
     assert [[x.hex() for x in row] for row in got] == rows
 
 

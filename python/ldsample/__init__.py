@@ -10,6 +10,7 @@ array([[0.        , 0.        ],
 from ._api import catalogue, generator_names, points
 from ._core import __version__
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
+from .search import search_gfsr, search_lattice
 
 __all__ = [
     "AnsiRand",
@@ -21,4 +22,6 @@ __all__ = [
     "catalogue",
     "generator_names",
     "points",
+    "search_gfsr",
+    "search_lattice",
 ]

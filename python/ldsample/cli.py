@@ -84,6 +84,31 @@ def cmd_list(a: argparse.Namespace) -> None:
             print(f"    integer output: {g['integer']}")
 
 
+def cmd_search(a: argparse.Namespace) -> None:
+    from .search import search_gfsr, search_lattice, stderr_progress
+
+    prog = None if a.quiet else stderr_progress(f"search {a.what} N={a.n}")
+    if a.what == "lattice":
+        crit = a.criterion or "p2"
+        rows = search_lattice(a.n, crit, d=a.d, keep=a.keep, method=a.method, progress=prog)
+        print(f"# lattice N={a.n} d={a.d} criterion={crit}" + (f" method={a.method}" if a.method else ""))
+        print("rank  z  value")
+        for i, r in enumerate(rows, 1):
+            print(f"{i}  {','.join(map(str, r['z']))}  {r['value']!r}")
+    else:
+        if a.criterion not in (None, "star"):
+            raise UserError("search gfsr minimises the exact star discrepancy; --criterion must be star")
+        rows = search_gfsr(a.n, mode=a.mode, bits=a.bits, keep=a.keep, progress=prog)
+        key = "delay" if a.mode == "gfsr" else "decimation"
+        print(f"# gfsr-set N={a.n} mode={a.mode} bits={a.bits or (a.n.bit_length() - 1)} criterion=star (exact)")
+        print(f"rank  poly  polynomial  {key}  star")
+        for i, r in enumerate(rows, 1):
+            print(f"{i}  {r['poly']}  {r['poly_text']}  {r[key]}  {r['star']!r}")
+        if rows:
+            b = rows[0]
+            print(f"# use: ldsample points gfsr-set -n {a.n} --param poly={b['poly']} --param {key}={b[key]}")
+
+
 def cmd_reproduce(a: argparse.Namespace) -> None:
     from . import reproduce
 
@@ -139,6 +164,18 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("list", help="every generator, its randomizations and parameters")
     s.set_defaults(func=cmd_list)
+
+    s = sub.add_parser("search", help="search lattice generators or GFSR-set parameters")
+    s.add_argument("what", choices=["lattice", "gfsr"])
+    s.add_argument("-n", type=_pos_int, required=True, help="number of points N")
+    s.add_argument("-d", type=_pos_int, default=2, help="lattice: dimensions (default 2)")
+    s.add_argument("--criterion", default=None, help="lattice: zaremba, p2 (default), distance, star; gfsr: star")
+    s.add_argument("--method", default=None, help="lattice in d > 2: korobov (default) or cbc")
+    s.add_argument("--mode", default="gfsr", choices=["gfsr", "tausworthe"], help="gfsr: column delay or decimation")
+    s.add_argument("--bits", type=_pos_int, default=None, help="gfsr: bits per coordinate (default m)")
+    s.add_argument("--keep", type=_pos_int, default=10, help="results to print (default 10)")
+    s.add_argument("--quiet", action="store_true", help="no progress line")
+    s.set_defaults(func=cmd_search)
 
     s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)")
     g = s.add_mutually_exclusive_group()

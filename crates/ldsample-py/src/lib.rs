@@ -28,6 +28,8 @@ fn to_params(params: Option<&Bound<'_, PyDict>>) -> PyResult<Params> {
                 Value::Float(v.extract()?)
             } else if v.is_instance_of::<PyString>() {
                 Value::Str(v.extract()?)
+            } else if let Ok(list) = v.extract::<Vec<i64>>() {
+                Value::IntList(list)
             } else if let Ok(i) = v.extract::<i64>() {
                 Value::Int(i)
             } else if let Ok(f) = v.extract::<f64>() {
@@ -102,9 +104,88 @@ impl Generator {
         }
     }
 
+    /// gfsr: the largest k such that k consecutive words are equidistributed to v bits.
+    fn k_distribution(&self, py: Python<'_>, v: usize) -> PyResult<usize> {
+        let g = &self.inner;
+        py.allow_threads(|| g.k_distribution(v)).map_err(to_py)
+    }
+
     fn __repr__(&self) -> String {
         format!("Generator('{}', d={})", self.inner.name(), self.inner.dim())
     }
+}
+
+/// Calls a Python progress callback (done, total) from any thread.
+fn progress_fn(cb: Option<PyObject>) -> impl Fn(usize, usize) + Sync {
+    move |done, total| {
+        if let Some(cb) = &cb {
+            Python::with_gil(|py| {
+                let _ = cb.call1(py, (done, total));
+            });
+        }
+    }
+}
+
+/// Exhaustive 2D lattice search (criterion zaremba, p2, distance, star), Korobov or CBC search
+/// by P_2 in d dims; a list of (z, value), best first.
+#[pyfunction]
+#[pyo3(signature = (n, criterion="p2", d=2, keep=10, method=None, progress=None))]
+fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize, method: Option<&str>, progress: Option<PyObject>) -> PyResult<Vec<(Vec<u64>, f64)>> {
+    use ldsample::lattice::{search_2d, search_cbc, search_korobov, Criterion};
+    let c = Criterion::parse(criterion).map_err(to_py)?;
+    let method = method.map(str::to_string);
+    let prog = progress_fn(progress);
+    let r = py.allow_threads(move || -> ldsample::Result<Vec<ldsample::lattice::Scored>> {
+        match (d, method.as_deref()) {
+            (2, None) | (2, Some("exhaustive")) => search_2d(n, c, keep, &prog),
+            (_, m) if c != Criterion::P2 => Err(Error::invalid(format!(
+                "lattice search: criterion {} is 2D-only (exhaustive); got d={d}, method={}",
+                c.name(),
+                m.unwrap_or("default")
+            ))),
+            (_, None) | (_, Some("korobov")) => search_korobov(n, d, keep),
+            (_, Some("cbc")) => search_cbc(n, d).map(|s| vec![s]),
+            (_, Some(m)) => Err(Error::unknown(format!("lattice search: unknown method '{m}'; allowed: exhaustive (2D), korobov, cbc"))),
+        }
+    });
+    Ok(r.map_err(to_py)?.into_iter().map(|s| (s.z, s.value)).collect())
+}
+
+/// Exhaustive search of full-period GFSR (mode "gfsr": column delays) or Tausworthe ("tausworthe":
+/// decimations) sets of N = 2^m points by exact star discrepancy; (poly, mode, parameter, D*).
+#[pyfunction]
+#[pyo3(signature = (m, mode="gfsr", bits=None, keep=10, progress=None))]
+fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: usize, progress: Option<PyObject>) -> PyResult<Vec<(u64, &'static str, u64, f64)>> {
+    use ldsample::gfsr_set::{search, Mode, SearchMode};
+    let sm = match mode {
+        "gfsr" => SearchMode::Gfsr,
+        "tausworthe" => SearchMode::Tausworthe,
+        other => return Err(PyValueError::new_err(format!("unknown gfsr search mode '{other}'; allowed: gfsr, tausworthe"))),
+    };
+    let prog = progress_fn(progress);
+    let r = py.allow_threads(move || search(m, sm, bits, keep, &prog)).map_err(to_py)?;
+    Ok(r.into_iter()
+        .map(|c| match c.mode {
+            Mode::Gfsr { delay } => (c.poly, "gfsr", delay, c.star),
+            Mode::Tausworthe { decimation } => (c.poly, "tausworthe", decimation, c.star),
+        })
+        .collect())
+}
+
+/// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
+#[pyfunction]
+fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
+    let a = x.as_array();
+    let d = a.ncols();
+    let flat: Vec<f64> = a.iter().copied().collect();
+    let r = py
+        .allow_threads(|| match d {
+            1 => ldsample::discrepancy::star_1d(&flat),
+            2 => ldsample::discrepancy::star_2d(&flat),
+            _ => Err(Error::invalid(format!("exact star discrepancy here is for d = 1, 2; got d = {d}"))),
+        })
+        .map_err(to_py)?;
+    Ok((r.value, r.corner[..d].to_vec(), r.closed))
 }
 
 /// Every generator: name, kind, doc, randomizations, params, integer output, max_dim.
@@ -139,6 +220,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Generator>()?;
     m.add_function(wrap_pyfunction!(catalogue, m)?)?;
     m.add_function(wrap_pyfunction!(max_output_bytes, m)?)?;
+    m.add_function(wrap_pyfunction!(search_lattice, m)?)?;
+    m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
+    m.add_function(wrap_pyfunction!(star_discrepancy_exact, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

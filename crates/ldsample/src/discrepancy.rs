@@ -89,7 +89,7 @@ pub fn star_2d_strided(xy: &[f64], stride: usize) -> Result<StarResult> {
         .collect();
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
     // below[j] = #(points passed with y <= ys[j]); added[j] collects a group's increments
-    let mut below = vec![0u32; m];
+    let mut below = vec![0f64; m];
     let mut added = vec![0u32; m];
     let mut best = StarResult { value: 0.0, corner: [0.0, 0.0], closed: false };
     let mut i = 0;
@@ -119,17 +119,9 @@ pub fn star_2d_strided(xy: &[f64], stride: usize) -> Result<StarResult> {
         }
         if evaluate {
             // open boxes [0, x) x [0, ys[j]): count = below[j - 1]
-            let (mut v, mut at) = (f64::NEG_INFINITY, 0);
-            let mut prev = 0u32;
-            for (j, (&c, &y)) in below.iter().zip(&ys).enumerate() {
-                let d = x * y - prev as f64 * inv_n;
-                if d > v {
-                    v = d;
-                    at = j;
-                }
-                prev = c;
-            }
+            let v = max_open(&below, &ys, x, inv_n);
             if v > best.value {
+                let at = (0..m).find(|&j| x * ys[j] - if j == 0 { 0.0 } else { below[j - 1] } * inv_n == v).unwrap_or(0);
                 best = StarResult { value: v, corner: [x, ys[at]], closed: false };
             }
         }
@@ -144,15 +136,9 @@ pub fn star_2d_strided(xy: &[f64], stride: usize) -> Result<StarResult> {
                 flush(&mut below, &mut added);
                 pending = false;
             }
-            let (mut v, mut at) = (f64::NEG_INFINITY, 0);
-            for (j, (&c, &y)) in below.iter().zip(&ys).enumerate() {
-                let d = c as f64 * inv_n - x * y;
-                if d > v {
-                    v = d;
-                    at = j;
-                }
-            }
+            let v = max_closed(&below, &ys, x, inv_n);
             if v > best.value {
+                let at = (0..m).find(|&j| below[j] * inv_n - x * ys[j] == v).unwrap_or(0);
                 best = StarResult { value: v, corner: [x, ys[at]], closed: true };
             }
         }
@@ -212,13 +198,46 @@ where
 }
 
 /// below[j] += sum_{r <= j} added[r]; added is cleared.
-fn flush(below: &mut [u32], added: &mut [u32]) {
+fn flush(below: &mut [f64], added: &mut [u32]) {
     let mut run = 0u32;
     for (b, a) in below.iter_mut().zip(added.iter_mut()) {
         run += *a;
         *a = 0;
-        *b += run;
+        *b += run as f64;
     }
+}
+
+/// Eight independent running maxima, so the loop vectorises without reassociating anything.
+#[inline(always)]
+fn lane_max(n: usize, f: impl Fn(usize) -> f64) -> f64 {
+    let mut acc = [f64::NEG_INFINITY; 8];
+    let full = n / 8 * 8;
+    for base in (0..full).step_by(8) {
+        for (l, a) in acc.iter_mut().enumerate() {
+            let d = f(base + l);
+            *a = if d > *a { d } else { *a };
+        }
+    }
+    for j in full..n {
+        let d = f(j);
+        acc[0] = if d > acc[0] { d } else { acc[0] };
+    }
+    acc.iter().copied().fold(f64::NEG_INFINITY, |a, b| if b > a { b } else { a })
+}
+
+/// max_j x ys[j] - below[j - 1] / N (below[-1] = 0).
+fn max_open(below: &[f64], ys: &[f64], x: f64, inv_n: f64) -> f64 {
+    let m = ys.len();
+    let first = x * ys[0];
+    let (ys1, b0) = (&ys[1..], &below[..m - 1]);
+    first.max(lane_max(m - 1, |j| x * ys1[j] - b0[j] * inv_n))
+}
+
+/// max_j below[j] / N - x ys[j].
+fn max_closed(below: &[f64], ys: &[f64], x: f64, inv_n: f64) -> f64 {
+    let m = ys.len();
+    let (ys, below) = (&ys[..m], &below[..m]);
+    lane_max(m, |j| below[j] * inv_n - x * ys[j])
 }
 
 #[cfg(test)]

@@ -204,7 +204,7 @@ pub fn search(m: usize, mode: SearchMode, bits: Option<u32>, keep: usize, progre
             cands.push((f, md));
         }
     }
-    let stride = if m >= 8 { 16 } else { 1 };
+    let stride = if m >= 8 { 16.max((1usize << m) / 64) } else { 1 };
     let best = discrepancy::least_star(
         &cands,
         |(f, md)| GfsrSet::build(f, m, md, bits, 2).pairs(),

@@ -1,0 +1,102 @@
+"""Parameter searches for the number-theoretic constructions: good lattice points and
+full-period GFSR sets. Results are exact (exhaustive or branch-and-bound) and ties go to the
+smaller parameter, so a search is reproducible.
+
+>>> import ldsample
+>>> ldsample.search_lattice(16, "star", keep=1)[0]["g"]
+7
+>>> best = ldsample.search_gfsr(16, keep=1)[0]
+>>> best["poly_text"], best["delay"], best["star"]
+('x^4 + x + 1', 2, 0.125)
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import Any, Callable
+
+from . import _core
+from ._api import check_int
+
+ProgressFn = Callable[[int, int], None]
+
+
+def _poly_text(mask: int) -> str:
+    terms = []
+    for k in range(mask.bit_length() - 1, -1, -1):
+        if mask >> k & 1:
+            terms.append("1" if k == 0 else "x" if k == 1 else f"x^{k}")
+    return " + ".join(terms)
+
+
+def search_lattice(
+    n: int,
+    criterion: str = "p2",
+    *,
+    d: int = 2,
+    keep: int = 10,
+    method: str | None = None,
+    progress: ProgressFn | None = None,
+) -> list[dict[str, Any]]:
+    """Best generating vectors for an N-point rank-1 lattice, best first.
+
+    In 2D the search is exhaustive over g coprime to N by `criterion`: ``zaremba`` (Zaremba
+    index, larger is better), ``p2`` (P_alpha, alpha = 2, smaller), ``distance`` (minimum
+    toroidal distance, larger) or ``star`` (exact star discrepancy, smaller). In d > 2 it is
+    by P_2: ``method="korobov"`` (z = (1, a, a^2, ...)) or ``"cbc"`` (component by component;
+    fast for prime N). Each result has ``z`` (and ``g`` in 2D) and ``value``.
+    """
+    n = check_int(n, "n", 2)
+    d = check_int(d, "d", 1)
+    keep = check_int(keep, "keep", 1)
+    rows = _core.search_lattice(n, criterion, d, keep, method, progress)
+    out = []
+    for z, value in rows:
+        r: dict[str, Any] = {"n": n, "criterion": criterion, "z": list(z), "value": value}
+        if len(z) == 2:
+            r["g"] = z[1]
+        out.append(r)
+    return out
+
+
+def search_gfsr(
+    n: int,
+    *,
+    mode: str = "gfsr",
+    bits: int | None = None,
+    keep: int = 10,
+    progress: ProgressFn | None = None,
+) -> list[dict[str, Any]]:
+    """Full-period GFSR (``mode="gfsr"``: column delays) or Tausworthe (``"tausworthe"``:
+    decimations) 2D sets of N = 2^m points with the least exact star discrepancy, best first,
+    over every primitive polynomial of degree m. ``bits`` defaults to m (points on the 2^-m
+    grid). Each result can be passed to ``points("gfsr-set", N, poly=..., delay=...)``.
+    """
+    n = check_int(n, "n", 4)
+    if n & (n - 1):
+        raise ValueError(f"search_gfsr: N must be a power of two (N = 2^m); got {n}")
+    keep = check_int(keep, "keep", 1)
+    m = n.bit_length() - 1
+    rows = _core.search_gfsr(m, mode, bits, keep, progress)
+    out = []
+    for poly, md, param, star in rows:
+        r: dict[str, Any] = {"n": n, "poly": poly, "poly_text": _poly_text(poly), "star": star}
+        r["delay" if md == "gfsr" else "decimation"] = param
+        out.append(r)
+    return out
+
+
+def stderr_progress(label: str) -> ProgressFn:
+    """A one-line progress display with an ETA on stderr (for the CLI)."""
+    t0 = time.monotonic()
+
+    def show(done: int, total: int) -> None:
+        el = time.monotonic() - t0
+        eta = el / done * (total - done) if done else 0.0
+        sys.stderr.write(f"\r{label}: {done}/{total} candidates, {el:.1f} s, ETA {eta:.1f} s ")
+        if done >= total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+    return show
