@@ -54,6 +54,16 @@ def main() -> None:
             reps = max(1, a.repeats // 2)
             peers["scipy Halton(scramble=False)"] = best_time(lambda: qmc.Halton(d, scramble=False).random(n), reps)
             peers["scipy Halton(scramble=True)"] = best_time(lambda: qmc.Halton(d, scramble=True, rng=1).random(n), reps)
+        try:
+            import qmcpy
+
+            if d <= 9125:
+                peers["qmcpy Lattice(randomize=False)"] = best_time(
+                    lambda: qmcpy.Lattice(d, randomize=False, order="RADICAL INVERSE", seed=1)(n, warn=False), a.repeats)
+                peers["qmcpy Lattice(randomize=SHIFT)"] = best_time(
+                    lambda: qmcpy.Lattice(d, randomize="SHIFT", order="RADICAL INVERSE", seed=1)(n), a.repeats)
+        except ImportError:
+            print("# qmcpy not installed (pip install '.[bench]'): lattice rows have no peer")
         for name, t in peers.items():
             print(f"{'peer: ' + name:44s} {d:3d} {t / coords * 1e9:9.2f}")
         cases = [
@@ -69,6 +79,11 @@ def main() -> None:
             ("halton owen, all threads", "halton", "owen", None, ["scipy Halton(scramble=True)"]),
             ("random (PCG64), 1 thread", "random", "none", 1, ["numpy.random.random"]),
             ("n-rooks, 1 thread", "n-rooks", "none", 1, ["scipy LatinHypercube"]),
+            ("gfsr m521 direct, 1 thread", "gfsr", "none", 1, ["numpy.random.random"]),
+            ("gfsr m521 direct, all threads", "gfsr", "none", None, ["numpy.random.random"]),
+            ("lattice-sequence, 1 thread", "lattice-sequence", "none", 1, ["qmcpy Lattice(randomize=False)"]),
+            ("lattice-sequence, all threads", "lattice-sequence", "none", None, ["qmcpy Lattice(randomize=False)"]),
+            ("lattice-sequence shift, all threads", "lattice-sequence", "cranley-patterson", None, ["qmcpy Lattice(randomize=SHIFT)"]),
         ]
         own = {}
         for label, name, scr, workers, vs in cases:
@@ -76,6 +91,23 @@ def main() -> None:
             own[label] = t
             ratios = "  ".join(f"{p}: {peers[p] / t:6.2f}x" for p in vs if p in peers)
             print(f"{label:44s} {d:3d} {t / coords * 1e9:9.2f}   {ratios}")
+        # lattice with the same vector as a fixed N-point rule; GFSR served from a lookup table
+        from ldsample import _core
+
+        seq = _core.Generator("lattice-sequence", d, "none", None, None, None)
+        kuo = np.rint(seq.fill(1 << 19, 1)[0] * 2**20).astype(np.int64)  # point 2^19 is z / 2^20: Kuo's vector
+        lat = _core.Generator("lattice", d, "none", None, n, {"z": [int(v) for v in kuo]})
+        tab = _core.Generator("gfsr", d, "none", None, None, {"table": n})
+        extra = [
+            ("lattice N=2^k fixed, all threads", lambda: lat.fill(0, n), ["qmcpy Lattice(randomize=False)"]),
+            ("gfsr m521 lookup table, 1 thread", lambda: tab.fill(0, n, workers=1), ["numpy.random.random"]),
+        ]
+        for label, fn, vs in extra:
+            t = best_time(fn, a.repeats)
+            own[label] = t
+            ratios = "  ".join(f"{p}: {peers[p] / t:6.2f}x" for p in vs if p in peers)
+            print(f"{label:44s} {d:3d} {t / coords * 1e9:9.2f}   {ratios}")
+        print(f"{'  gfsr direct / table (1 thread)':44s} {d:3d} {own['gfsr m521 direct, 1 thread'] / own['gfsr m521 lookup table, 1 thread']:9.2f}")
         print(f"{'  owen / none (1 thread)':44s} {d:3d} {own['sobol owen, 1 thread'] / own['sobol none, 1 thread']:9.2f}")
         print()
 

@@ -18,11 +18,15 @@ from . import __version__
 from ._api import points
 from .plot import plot_point_sets
 
-# The paper's Figs. 1-5 and the baselines it names. GFSR (Fig. 3) and good lattice points
-# (Fig. 4) arrive with their generators; until then their panels are absent.
+# The paper's Figs. 1-5 and the baselines it names. "GFSR" has two readings (NOTES 1.5.3-1.5.4):
+# the full-period set of all overlapping pairs (searched preset) and consecutive pairs of the
+# classic M-sequence generator; both are shown. Good lattice points use the P_2-optimal g.
 FIGURE_GENERATORS = [
     ("Fig. 1 jittered", "jittered", "none", {}),
     ("Fig. 2 Sobol", "sobol", "none", {}),
+    ("Fig. 3 GFSR (full-period set)", "gfsr-set", "none", {}),
+    ("GFSR M521 (pairs)", "gfsr", "none", {}),
+    ("Fig. 4 good lattice (P2)", "lattice", "none", {}),
     ("Fig. 5 Hammersley", "hammersley", "none", {}),
     ("Halton", "halton", "none", {}),
     ("Sobol, Owen-scrambled", "sobol", "owen", {}),
@@ -47,12 +51,21 @@ PRESETS = {
 
 def section_figures(out: Path, preset: Preset, seed: int) -> dict:
     """Figs. 1-5: each generator's 2D points at the preset's sizes."""
+    from ._core import star_discrepancy_exact
+
     rows = []
+    star: dict[str, dict[int, float]] = {}
     for label, name, scramble, params in FIGURE_GENERATORS:
         sets = {n: points(name, n, 2, scramble=scramble, seed=seed, **params) for n in preset.figure_sizes}
         rows.append((label, sets))
+        star[label] = {n: star_discrepancy_exact(p)[0] for n, p in sets.items()}
     png = plot_point_sets(rows, out / "figures" / "point_sets.png", title="Point sets in the unit square (paper Figs. 1-5)")
-    return {"figure": str(png.relative_to(out)), "generators": [r[0] for r in rows], "sizes": list(preset.figure_sizes)}
+    return {
+        "figure": str(png.relative_to(out)),
+        "generators": [r[0] for r in rows],
+        "sizes": list(preset.figure_sizes),
+        "star_discrepancy": star,
+    }
 
 
 SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {"figures": section_figures}
