@@ -64,7 +64,15 @@ pub fn star_1d(x: &[f64]) -> Result<StarResult> {
 
 /// Exact D* of n points in [0,1]^2 given as row-major (x, y) pairs.
 pub fn star_2d(xy: &[f64]) -> Result<StarResult> {
-    star_2d_strided(xy, 1)
+    if xy.len() % 2 != 0 || xy.is_empty() {
+        return Err(Error::invalid(format!("2D star discrepancy needs (n, 2) points, n >= 1; got {} values", xy.len())));
+    }
+    check_unit(xy)?;
+    if xy.len() / 2 < 256 {
+        return star_2d_strided(xy, 1);
+    }
+    let (value, corner, closed) = crate::star2d_blocked::star_2d_blocked(xy);
+    Ok(StarResult { value, corner, closed })
 }
 
 /// Exact D* in 2D, or a lower bound evaluating only every `stride`-th distinct x (stride 1:
@@ -277,6 +285,25 @@ pub(crate) mod tests {
             for s in [2, 3, 7] {
                 assert!(star_2d_strided(&xy, s).unwrap().value <= r.value + 1e-15);
             }
+        }
+    }
+
+    #[test]
+    fn blocked_sweep_equals_the_plain_sweep() {
+        let mut g = crate::rng::Pcg64::new(9, 0);
+        for trial in 0..60 {
+            let n = [1usize, 2, 5, 17, 100, 300, 1000, 3000][trial % 8];
+            let grid = [0u64, 8, 64, 1 << 20][trial % 4];
+            let xy: Vec<f64> = (0..2 * n)
+                .map(|_| if grid == 0 { g.next_f64() } else { g.below(grid + 1) as f64 / grid as f64 })
+                .collect();
+            let (v, corner, closed) = crate::star2d_blocked::star_2d_blocked(&xy);
+            let plain = star_2d_strided(&xy, 1).unwrap();
+            assert!((v - plain.value).abs() <= 4e-16, "trial {trial} n={n}: {v} vs {}", plain.value);
+            // the reported box attains the value
+            let cnt = xy.chunks(2).filter(|p| if closed { p[0] <= corner[0] && p[1] <= corner[1] } else { p[0] < corner[0] && p[1] < corner[1] }).count();
+            let local = cnt as f64 / n as f64 - corner[0] * corner[1];
+            assert!((if closed { local } else { -local } - v).abs() <= 4e-16);
         }
     }
 

@@ -25,6 +25,7 @@ pub mod radical;
 pub mod rng;
 pub mod scramble;
 pub mod sobol;
+pub mod star2d_blocked;
 pub mod word;
 
 pub use error::{Error, Result};
