@@ -84,11 +84,18 @@ impl Lattice {
         let d = self.z.len();
         let nf = self.n as f64;
         crate::parallel::par_rows(out, d, |first, rows| {
-            for (r, row) in rows.chunks_exact_mut(d).enumerate() {
-                let i = (start + first + r as u64) as u128;
+            // residues r_j = i z_j mod N, stepped by one addition per row
+            let i0 = (start + first) as u128;
+            let mut r: Vec<u64> = self.z.iter().map(|&zj| ((i0 * zj as u128) % self.n as u128) as u64).collect();
+            let z: Vec<u64> = self.z.iter().map(|&zj| zj % self.n).collect();
+            for row in rows.chunks_exact_mut(d) {
                 for (j, o) in row.iter_mut().enumerate() {
-                    let x = ((i * self.z[j] as u128) % self.n as u128) as f64 / nf;
+                    let x = r[j] as f64 / nf;
                     *o = T::from_unit(if self.shift.is_empty() { x } else { toroidal_shift(x, self.shift[j]) });
+                    r[j] += z[j];
+                    if r[j] >= self.n {
+                        r[j] -= self.n;
+                    }
                 }
             }
         });
@@ -549,14 +556,16 @@ impl LatticeSequence {
     }
     pub fn fill<T: FromUnit>(&self, start: u64, out: &mut [T]) {
         let d = self.z.len();
-        let mask = (1u128 << self.bits) - 1;
         let scale = 1.0 / (1u64 << self.bits) as f64;
+        let bits = self.bits;
         crate::parallel::par_rows(out, d, |first, rows| {
             for (r, row) in rows.chunks_exact_mut(d).enumerate() {
                 let i = start + first + r as u64;
-                let rev = (i.reverse_bits() >> (64 - self.bits)) as u128;
+                let rev = i.reverse_bits() >> (64 - bits);
                 for (j, o) in row.iter_mut().enumerate() {
-                    let x = ((rev * self.z[j] as u128) & mask) as f64 * scale;
+                    // the low `bits` bits of rev * z: wrapping u64 arithmetic keeps them exactly
+                    let k = rev.wrapping_mul(self.z[j]) & ((1u64 << bits) - 1);
+                    let x = k as f64 * scale;
                     *o = T::from_unit(if self.shift.is_empty() { x } else { toroidal_shift(x, self.shift[j]) });
                 }
             }
