@@ -10,6 +10,7 @@ array([[0.        , 0.        ],
 from ._api import catalogue, generator_names, points
 from ._core import __version__
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
+from .metrics import discrepancy
 from .search import search_gfsr, search_lattice
 
 __all__ = [
@@ -20,6 +21,7 @@ __all__ = [
     "Sobol",
     "__version__",
     "catalogue",
+    "discrepancy",
     "generator_names",
     "points",
     "search_gfsr",

@@ -172,6 +172,28 @@ fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: us
         .collect())
 }
 
+/// A discrepancy by method name: (value, exact, corner or box, closed box?).
+#[pyfunction]
+#[pyo3(signature = (x, method, iterations=None, seed=0, workers=None))]
+fn discrepancy(
+    py: Python<'_>,
+    x: numpy::PyReadonlyArray2<'_, f64>,
+    method: &str,
+    iterations: Option<usize>,
+    seed: u64,
+    workers: Option<usize>,
+) -> PyResult<(f64, bool, Vec<f64>, Option<bool>)> {
+    let a = x.as_array();
+    let d = a.ncols();
+    let flat: Vec<f64> = a.iter().copied().collect();
+    let method = method.to_string();
+    let r = py
+        .allow_threads(move || with_workers(workers, || ldsample::discrepancy::evaluate(&flat, d, &method, iterations, seed)))
+        .map_err(to_py)?
+        .map_err(to_py)?;
+    Ok((r.value, r.exact, r.corner, r.closed))
+}
+
 /// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
 #[pyfunction]
 fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
@@ -223,6 +245,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(search_lattice, m)?)?;
     m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
     m.add_function(wrap_pyfunction!(star_discrepancy_exact, m)?)?;
+    m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -154,6 +154,94 @@ pub fn star_2d_strided(xy: &[f64], stride: usize) -> Result<StarResult> {
     Ok(best)
 }
 
+/// D* in any dimension with the box that attains it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StarBox {
+    pub value: f64,
+    pub corner: Vec<f64>,
+    pub closed: bool,
+}
+
+/// Elementary operations an exact star discrepancy costs, roughly (N^(d - 1/2) for d >= 2).
+pub fn exact_star_cost(n: usize, d: usize) -> f64 {
+    match d {
+        1 => n as f64 * (n as f64).log2().max(1.0),
+        _ => 2.0 * (n as f64).powf(d as f64 - 0.5),
+    }
+}
+
+/// Work above which `star_exact` refuses and points to the threshold-accepting bound.
+pub const MAX_EXACT_STAR_COST: f64 = 2e11;
+
+/// Exact star discrepancy of n points in [0,1]^d. d = 1: the closed form; d = 2: the blocked
+/// sweep, O(N^1.5); d >= 3: a sweep over the last coordinate whose every stop is a weighted
+/// (d-1)-dimensional problem on the points below it, O(N^(d-1/2)) (3D: O(N^2.5), the class of
+/// Dobkin, Eppstein & Mitchell 1996).
+pub fn star_exact(x: &[f64], d: usize) -> Result<StarBox> {
+    let n = crate::l2::check_points(x, d)?;
+    let cost = exact_star_cost(n, d);
+    if cost > MAX_EXACT_STAR_COST {
+        return Err(Error::too_large(format!(
+            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-bound' (threshold accepting: a certified lower bound)"
+        )));
+    }
+    match d {
+        1 => star_1d(x).map(|r| StarBox { value: r.value, corner: vec![r.corner[0]], closed: r.closed }),
+        2 => star_2d(x).map(|r| StarBox { value: r.value, corner: r.corner.to_vec(), closed: r.closed }),
+        _ => {
+            let inv_n = 1.0 / n as f64;
+            let (c, o) = rayon::join(|| weighted_max(x, d, inv_n, 1.0, true, true), || weighted_max(x, d, inv_n, 1.0, false, true));
+            Ok(if o.0 >= c.0 {
+                StarBox { value: o.0.max(0.0), corner: o.1, closed: false }
+            } else {
+                StarBox { value: c.0, corner: c.1, closed: true }
+            })
+        }
+    }
+}
+
+/// max over critical boxes of count/N - w vol (closed) or w vol - count/N (open) for the rows
+/// of `x` (d columns); N is fixed by inv_n, so subsets keep the full point count.
+fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel: bool) -> (f64, Vec<f64>) {
+    let k = x.len() / d;
+    if d == 2 {
+        let (pts, ys) = crate::star2d_blocked::prepare(x);
+        let (v, c) = crate::star2d_blocked::sweep_2d(&pts, &ys, inv_n, w, closed);
+        return (v, c.to_vec());
+    }
+    // sort rows by the last coordinate; stop at each distinct value and at 1
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by(|&a, &b| x[a * d + d - 1].total_cmp(&x[b * d + d - 1]));
+    let mut stops: Vec<(f64, usize, usize)> = Vec::new(); // (z, #rows < z, #rows <= z)
+    let mut i = 0;
+    while i < k {
+        let z = x[order[i] * d + d - 1];
+        let mut j = i;
+        while j < k && x[order[j] * d + d - 1] == z {
+            j += 1;
+        }
+        stops.push((z, i, j));
+        i = j;
+    }
+    if stops.last().map(|s| s.0) != Some(1.0) {
+        stops.push((1.0, k, k));
+    }
+    let sub: Vec<f64> = order.iter().flat_map(|&r| x[r * d..r * d + d - 1].iter().copied()).collect();
+    let solve = |&(z, lt, le): &(f64, usize, usize)| {
+        let rows = if closed { le } else { lt };
+        let (v, mut c) = weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false);
+        c.push(z);
+        (v, c)
+    };
+    let results: Vec<(f64, Vec<f64>)> = if parallel {
+        use rayon::prelude::*;
+        stops.par_iter().map(solve).collect()
+    } else {
+        stops.iter().map(solve).collect()
+    };
+    results.into_iter().fold((f64::NEG_INFINITY, Vec::new()), |a, b| if b.0 > a.0 { b } else { a })
+}
+
 /// The `keep` candidates of least exact 2D star discrepancy, best first (ties by `tie`).
 ///
 /// Branch and bound: a lower bound (the discrepancy over every `stride`-th critical x) is
@@ -307,6 +395,63 @@ pub(crate) mod tests {
         }
     }
 
+    /// Brute force over the critical grid in d dims (tiny n only).
+    fn brute_nd(x: &[f64], d: usize) -> f64 {
+        let n = x.len() / d;
+        let grids: Vec<Vec<f64>> = (0..d)
+            .map(|k| {
+                let mut g: Vec<f64> = x.chunks(d).map(|p| p[k]).chain([1.0]).collect();
+                g.sort_by(f64::total_cmp);
+                g.dedup();
+                g
+            })
+            .collect();
+        let mut best: f64 = 0.0;
+        let mut idx = vec![0usize; d];
+        loop {
+            let c: Vec<f64> = (0..d).map(|k| grids[k][idx[k]]).collect();
+            let vol: f64 = c.iter().product();
+            let le = x.chunks(d).filter(|p| p.iter().zip(&c).all(|(a, b)| a <= b)).count() as f64 / n as f64;
+            let lt = x.chunks(d).filter(|p| p.iter().zip(&c).all(|(a, b)| a < b)).count() as f64 / n as f64;
+            best = best.max(le - vol).max(vol - lt);
+            let mut k = 0;
+            loop {
+                if k == d {
+                    return best;
+                }
+                idx[k] += 1;
+                if idx[k] < grids[k].len() {
+                    break;
+                }
+                idx[k] = 0;
+                k += 1;
+            }
+        }
+    }
+
+    #[test]
+    fn higher_dimensions_match_brute_force() {
+        let mut g = crate::rng::Pcg64::new(21, 0);
+        for trial in 0..80 {
+            let d = 3 + trial % 2;
+            let n = 1 + trial % 13;
+            let grid = [0u64, 4, 8][trial % 3];
+            let x: Vec<f64> = (0..d * n).map(|_| if grid == 0 { g.next_f64() } else { g.below(grid + 1) as f64 / grid as f64 }).collect();
+            let r = star_exact(&x, d).unwrap();
+            let b = brute_nd(&x, d);
+            assert!((r.value - b).abs() < 1e-15, "trial {trial} d={d} n={n}: {} vs {b}", r.value);
+            // the reported box attains the value
+            let cnt = x.chunks(d).filter(|p| p.iter().zip(&r.corner).all(|(a, c)| if r.closed { a <= c } else { a < c })).count() as f64 / n as f64;
+            let vol: f64 = r.corner.iter().product();
+            assert!(((if r.closed { cnt - vol } else { vol - cnt }) - r.value).abs() < 1e-15);
+        }
+        for d in [1usize, 2] {
+            let x: Vec<f64> = (0..d * 9).map(|_| g.next_f64()).collect();
+            assert!((star_exact(&x, d).unwrap().value - brute_nd(&x, d)).abs() < 1e-15);
+        }
+        assert!(star_exact(&vec![0.5; 6 * 100_000], 6).unwrap_err().message().contains("star-bound"));
+    }
+
     #[test]
     fn one_dimension_closed_form() {
         // n equispaced midpoints: D* = 1/(2n)
@@ -315,5 +460,43 @@ pub(crate) mod tests {
         assert_eq!(star_1d(&[0.0]).unwrap().value, 1.0);
         assert!(star_1d(&[1.5]).is_err());
         assert!(star_2d(&[0.5, f64::NAN]).is_err());
+    }
+}
+
+/// What `evaluate` returns: the value, whether it is exact, and the extremal box if any.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// D* or extreme discrepancy in [0, 1]; for the L2 kinds the squared discrepancy.
+    pub value: f64,
+    pub exact: bool,
+    /// Anchored: the corner; extreme: [a1, b1, a2, b2].
+    pub corner: Vec<f64>,
+    pub closed: Option<bool>,
+}
+
+/// Every method `evaluate` knows.
+pub const METHODS: [&str; 8] = ["star", "star-bound", "extreme", "l2-star", "centered", "wraparound", "mixture", "symmetric"];
+
+/// One entry point by method name (the Python API and the CLI use it).
+pub fn evaluate(x: &[f64], d: usize, method: &str, iterations: Option<usize>, seed: u64) -> Result<Evaluation> {
+    match method {
+        "star" => star_exact(x, d).map(|b| Evaluation { value: b.value, exact: true, corner: b.corner, closed: Some(b.closed) }),
+        "star-bound" => {
+            let n = crate::l2::check_points(x, d)?;
+            let it = iterations.unwrap_or_else(|| ((2e8 / (n * d) as f64) as usize).clamp(500, 50_000));
+            crate::star_bound::star_lower_bound(x, d, it, seed).map(|b| Evaluation { value: b.value, exact: false, corner: b.corner, closed: Some(b.closed) })
+        }
+        "extreme" => {
+            if d != 2 {
+                return Err(Error::invalid(format!("extreme discrepancy is implemented for d = 2; got d = {d}")));
+            }
+            crate::extreme::extreme_2d(x).map(|(v, b, c)| Evaluation { value: v, exact: true, corner: b.to_vec(), closed: Some(c) })
+        }
+        m => {
+            let kind = crate::l2::L2Kind::parse(m).map_err(|_| {
+                Error::unknown(format!("unknown discrepancy method '{m}'; allowed: {}", METHODS.join(", ")))
+            })?;
+            crate::l2::l2_squared(x, d, kind).map(|v| Evaluation { value: v, exact: true, corner: Vec::new(), closed: None })
+        }
     }
 }

@@ -8,8 +8,10 @@
 pub mod alloc;
 pub mod baseline;
 pub mod directions;
+pub mod dd;
 pub mod discrepancy;
 pub mod error;
+pub mod extreme;
 pub mod factor;
 pub mod fft;
 pub mod gf2;
@@ -17,6 +19,7 @@ pub mod gfsr;
 pub mod gfsr_set;
 pub mod generator;
 pub mod halton;
+pub mod l2;
 pub mod lattice;
 pub mod limits;
 pub mod parallel;
@@ -26,6 +29,7 @@ pub mod rng;
 pub mod scramble;
 pub mod sobol;
 pub mod star2d_blocked;
+pub mod star_bound;
 pub mod word;
 
 pub use error::{Error, Result};

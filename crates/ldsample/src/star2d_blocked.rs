@@ -125,59 +125,63 @@ impl Blocked {
     }
 }
 
-/// Exact D* of (x, y) pairs in [0, 1]^2 (validated by the caller): (value, corner, closed).
-pub(crate) fn star_2d_blocked(xy: &[f64]) -> (f64, [f64; 2], bool) {
-    let n = xy.len() / 2;
-    let inv_n = 1.0 / n as f64;
+/// Points sorted by x with the rank of their y in `ys` (the critical y values, ending with 1).
+pub(crate) fn prepare(xy: &[f64]) -> (Vec<(f64, usize)>, Vec<f64>) {
     let mut ys: Vec<f64> = xy.chunks_exact(2).map(|p| p[1]).collect();
     ys.push(1.0);
     ys.sort_by(|a, b| a.total_cmp(b));
     ys.dedup();
     let mut pts: Vec<(f64, usize)> = xy.chunks_exact(2).map(|p| (p[0], ys.partition_point(|&v| v < p[1]))).collect();
     pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let mut stops: Vec<f64> = Vec::with_capacity(n + 1);
-    for p in &pts {
-        if stops.last() != Some(&p.0) {
-            stops.push(p.0);
+    (pts, ys)
+}
+
+/// One sweep over the critical boxes [0, x] x [0, y] (closed: count/N - w x y) or
+/// [0, x) x [0, y) (open: w x y - count/N). `pts` sorted by x; `ys` any sorted set of
+/// critical y values that contains every point's y and 1. Returns the maximum and its corner.
+pub(crate) fn sweep_2d(pts: &[(f64, usize)], ys: &[f64], inv_n: f64, w: f64, closed: bool) -> (f64, [f64; 2]) {
+    let n = pts.len();
+    let (slopes, sign): (Vec<f64>, f64) = if closed { (ys.iter().map(|&y| -w * y).collect(), 1.0) } else { (ys.iter().map(|&y| w * y).collect(), -1.0) };
+    let mut lines = Blocked::new(slopes, sign, inv_n, !closed);
+    let (mut best, mut i) = ((f64::NEG_INFINITY, [0.0, 0.0]), 0);
+    let mut visit = |x: f64, lines: &mut Blocked| {
+        let (v, j) = lines.query(x);
+        if v > best.0 {
+            best = (v, [x, ys[j]]);
         }
-    }
-    if stops.last() != Some(&1.0) {
-        stops.push(1.0);
-    }
-    // the closed and the open maxima are independent sweeps
-    let closed_sweep = || {
-        // cnt_j = #(passed, y <= ys[j]), slope -ys[j] (decreasing in j); query after passing
-        let mut lines = Blocked::new(ys.iter().map(|&y| -y).collect(), 1.0, inv_n, false);
-        let (mut best, mut i) = ((f64::NEG_INFINITY, [0.0, 0.0]), 0);
-        for &x in &stops {
-            while i < n && pts[i].0 == x {
-                lines.suffix_add(pts[i].1);
-                i += 1;
-            }
-            let (v, j) = lines.query(x);
-            if v > best.0 {
-                best = (v, [x, ys[j]]);
-            }
-        }
-        best
     };
-    let open_sweep = || {
-        // o_j = #(passed, y < ys[j]) = #(rank <= j - 1), slope ys[j]; query before passing
-        let mut lines = Blocked::new(ys.clone(), -1.0, inv_n, true);
-        let (mut best, mut i) = ((f64::NEG_INFINITY, [0.0, 0.0]), 0);
-        for &x in &stops {
-            let (v, j) = lines.query(x);
-            if v > best.0 {
-                best = (v, [x, ys[j]]);
-            }
-            while i < n && pts[i].0 == x {
-                lines.suffix_add(pts[i].1 + 1);
-                i += 1;
-            }
+    let mut k = 0;
+    while k <= n {
+        let x = if k < n { pts[k].0 } else { 1.0 };
+        if k == n && n > 0 && pts[n - 1].0 == 1.0 {
+            break;
         }
-        best
-    };
-    let (c, o) = if n >= 4096 { rayon::join(closed_sweep, open_sweep) } else { (closed_sweep(), open_sweep()) };
+        if !closed {
+            visit(x, &mut lines);
+        }
+        while i < n && pts[i].0 == x {
+            // closed: y <= ys[j] from rank r; open: y < ys[j] from r + 1
+            lines.suffix_add(if closed { pts[i].1 } else { pts[i].1 + 1 });
+            i += 1;
+        }
+        if closed {
+            visit(x, &mut lines);
+        }
+        if k == n {
+            break;
+        }
+        k = i;
+    }
+    best
+}
+
+/// Exact D* of (x, y) pairs in [0, 1]^2 (validated by the caller): (value, corner, closed).
+pub(crate) fn star_2d_blocked(xy: &[f64]) -> (f64, [f64; 2], bool) {
+    let n = xy.len() / 2;
+    let inv_n = 1.0 / n as f64;
+    let (pts, ys) = prepare(xy);
+    let run = |closed: bool| sweep_2d(&pts, &ys, inv_n, 1.0, closed);
+    let (c, o) = if n >= 4096 { rayon::join(|| run(true), || run(false)) } else { (run(true), run(false)) };
     // the plain sweep scans open boxes first at each x; on an exact tie prefer the open box
     if o.0 >= c.0 {
         (o.0.max(0.0), o.1, false)

@@ -1,0 +1,283 @@
+//! L2 discrepancies as reproducing-kernel sums, accumulated in double-double.
+//!
+//! D^2 = c0 - (2/N) sum_i prod_k g(x_ik) + (1/N^2) sum_{i,j} prod_k K(x_ik, x_jk), with
+//! (a = |x - 1/2|, Delta = x_i - x_j):
+//! - l2-star (Warnock 1972): c0 = 3^-d, g = (1 - x^2)/2, K = 1 - max(x_i, x_j);
+//! - centered (Hickernell 1998): c0 = (13/12)^d, g = 1 + a/2 - a^2/2,
+//!   K = 1 + a_i/2 + a_j/2 - |Delta|/2;
+//! - wraparound (Hickernell 1998): c0 = (4/3)^d, g = 4/3, K = 3/2 - |Delta| (1 - |Delta|);
+//! - mixture (Zhou, Fang, Ning 2013): c0 = (19/12)^d, g = 5/3 - a/4 - a^2/4,
+//!   K = 15/8 - a_i/4 - a_j/4 - 3|Delta|/4 + Delta^2/2;
+//! - symmetric (Hickernell 1998): c0 = (4/3)^d, g = 1 + 2x - 2x^2, K = 2 (1 - |Delta|).
+//!
+//! The three terms cancel to O(1/N^2), so every term is formed with error-free products and
+//! differences and summed in double-double: results are exact to about 1e-25 relative. In 2D the
+//! pair sum costs O(N log N): with the points sorted by x, K in each coordinate is a polynomial
+//! in the other point's moments (1, u, u^2, a) whose coefficients depend on the order, so a
+//! Fenwick tree over y-ranks of moment products gives each point's sum over its predecessors.
+//! Other d use the direct O(N^2 d) sum, in parallel, with rows summed in a fixed order.
+
+use crate::dd::DD;
+use crate::error::{Error, Result};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum L2Kind {
+    Star,
+    Centered,
+    Wraparound,
+    Mixture,
+    Symmetric,
+}
+
+impl L2Kind {
+    pub const NAMES: [&'static str; 5] = ["l2-star", "centered", "wraparound", "mixture", "symmetric"];
+    pub fn parse(s: &str) -> Result<Self> {
+        Ok(match s {
+            "l2-star" => L2Kind::Star,
+            "centered" => L2Kind::Centered,
+            "wraparound" => L2Kind::Wraparound,
+            "mixture" => L2Kind::Mixture,
+            "symmetric" => L2Kind::Symmetric,
+            _ => return Err(Error::unknown(format!("unknown L2 discrepancy '{s}'; allowed: {}", Self::NAMES.join(", ")))),
+        })
+    }
+
+    fn c0(self, d: usize) -> DD {
+        let base = match self {
+            L2Kind::Star => DD::ratio(1.0, 3.0),
+            L2Kind::Centered => DD::ratio(13.0, 12.0),
+            L2Kind::Wraparound | L2Kind::Symmetric => DD::ratio(4.0, 3.0),
+            L2Kind::Mixture => DD::ratio(19.0, 12.0),
+        };
+        base.powi(d as u32)
+    }
+
+    fn g(self, x: f64) -> DD {
+        let a = DD::diff(x, 0.5).abs();
+        match self {
+            L2Kind::Star => (DD::ONE - DD::prod(x, x)).scale(0.5),
+            L2Kind::Centered => DD::ONE + a.scale(0.5) - (a * a).scale(0.5),
+            L2Kind::Wraparound => DD::ratio(4.0, 3.0),
+            L2Kind::Mixture => DD::ratio(5.0, 3.0) - a.scale(0.25) - (a * a).scale(0.25),
+            L2Kind::Symmetric => DD::ONE + DD::new(x).scale(2.0) - DD::prod(x, x).scale(2.0),
+        }
+    }
+
+    fn k(self, u: f64, v: f64) -> DD {
+        let delta = DD::diff(u, v).abs();
+        match self {
+            L2Kind::Star => DD::diff(1.0, u.max(v)),
+            L2Kind::Centered => {
+                let (a, b) = (DD::diff(u, 0.5).abs(), DD::diff(v, 0.5).abs());
+                DD::ONE + (a + b - delta).scale(0.5)
+            }
+            L2Kind::Wraparound => DD::new(1.5) - delta * (DD::ONE - delta),
+            L2Kind::Mixture => {
+                let (a, b) = (DD::diff(u, 0.5).abs(), DD::diff(v, 0.5).abs());
+                DD::new(1.875) - (a + b).scale(0.25) - delta * 0.75 + (delta * delta).scale(0.5)
+            }
+            L2Kind::Symmetric => (DD::ONE - delta).scale(2.0),
+        }
+    }
+
+    /// Which of the moments (1, u, u^2, a) the kernel uses.
+    fn moments(self) -> &'static [usize] {
+        match self {
+            L2Kind::Star | L2Kind::Symmetric => &[0, 1],
+            L2Kind::Centered => &[0, 1, 3],
+            L2Kind::Wraparound => &[0, 1, 2],
+            L2Kind::Mixture => &[0, 1, 2, 3],
+        }
+    }
+
+    /// Coefficients C with K(u, v) = sum_a C_a(u) M_a(v), for v <= u (`le`) or v > u.
+    fn coef(self, u: f64, le: bool) -> [DD; 4] {
+        let s = if le { 1.0 } else { -1.0 }; // |u - v| = s (u - v)
+        let uu = DD::new(u);
+        let u2 = DD::prod(u, u);
+        let a = DD::diff(u, 0.5).abs();
+        let z = DD::ZERO;
+        match self {
+            L2Kind::Star => {
+                if le {
+                    [DD::diff(1.0, u), z, z, z]
+                } else {
+                    [DD::ONE, DD::new(-1.0), z, z]
+                }
+            }
+            // 1 + a_u/2 + a_v/2 - s (u - v)/2
+            L2Kind::Centered => [DD::ONE + a.scale(0.5) - uu.scale(0.5 * s), DD::new(0.5 * s), z, DD::new(0.5)],
+            // 3/2 - s (u - v) + u^2 - 2uv + v^2
+            L2Kind::Wraparound => [DD::new(1.5) - uu * s + u2, DD::new(s) - uu.scale(2.0), DD::ONE, z],
+            // 15/8 - a_u/4 - a_v/4 - 3 s (u - v)/4 + (u^2 - 2uv + v^2)/2
+            L2Kind::Mixture => [
+                DD::new(1.875) - a.scale(0.25) - uu * (0.75 * s) + u2.scale(0.5),
+                DD::new(0.75 * s) - uu,
+                DD::new(0.5),
+                DD::new(-0.25),
+            ],
+            // 2 - 2 s (u - v)
+            L2Kind::Symmetric => [DD::new(2.0) - uu.scale(2.0 * s), DD::new(2.0 * s), z, z],
+        }
+    }
+}
+
+fn moment_values(v: f64) -> [DD; 4] {
+    [DD::ONE, DD::new(v), DD::prod(v, v), DD::diff(v, 0.5).abs()]
+}
+
+/// Checks an (n, d) row-major buffer: finite, in [0, 1].
+pub fn check_points(x: &[f64], d: usize) -> Result<usize> {
+    if d == 0 || x.len() % d != 0 || x.is_empty() {
+        return Err(Error::invalid(format!("discrepancy needs an (n, d) array with n >= 1, d >= 1; got {} values for d = {d}", x.len())));
+    }
+    if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !(0.0..=1.0).contains(*v)) {
+        return Err(Error::invalid(format!(
+            "point {} coordinate {} is {v}; discrepancies need every coordinate in [0, 1] (scale the points first)",
+            i / d,
+            i % d
+        )));
+    }
+    Ok(x.len() / d)
+}
+
+/// The squared L2 discrepancy of n points in [0,1]^d.
+pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
+    let n = check_points(x, d)?;
+    let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));
+    let pairs = if d == 2 && n >= 32 { pair_sum_2d(x, kind) } else { pair_sum_direct(x, d, kind)? };
+    let nf = n as f64;
+    let d2 = kind.c0(d) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
+    Ok(d2.to_f64())
+}
+
+/// sum_{i,j} prod_k K directly: diagonal + 2 sum_{j < i}.
+pub fn pair_sum_direct(x: &[f64], d: usize, kind: L2Kind) -> Result<DD> {
+    use rayon::prelude::*;
+    let n = x.len() / d;
+    let work = n as u128 * n as u128 * d as u128 / 2;
+    if work > 400_000_000_000 {
+        return Err(Error::too_large(format!(
+            "L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms (the fast O(n log n) path is for d = 2)"
+        )));
+    }
+    let rows: Vec<DD> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let pi = &x[i * d..(i + 1) * d];
+            let mut s = DD::ZERO;
+            for j in 0..i {
+                let pj = &x[j * d..(j + 1) * d];
+                let mut t = DD::ONE;
+                for k in 0..d {
+                    t = t * kind.k(pi[k], pj[k]);
+                }
+                s = s + t;
+            }
+            let diag = pi.iter().fold(DD::ONE, |t, &v| t * kind.k(v, v));
+            s.scale(2.0) + diag
+        })
+        .collect();
+    Ok(rows.into_iter().fold(DD::ZERO, |a, b| a + b))
+}
+
+/// The O(N log N) pair sum in 2D.
+fn pair_sum_2d(x: &[f64], kind: L2Kind) -> DD {
+    let n = x.len() / 2;
+    let mut ys: Vec<f64> = x.chunks_exact(2).map(|p| p[1]).collect();
+    ys.sort_by(|a, b| a.total_cmp(b));
+    ys.dedup();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| x[2 * a].total_cmp(&x[2 * b]).then(x[2 * a + 1].total_cmp(&x[2 * b + 1])));
+    let ms = kind.moments();
+    let q = ms.len();
+    let pairs = q * q;
+    let m = ys.len();
+    let mut tree = vec![DD::ZERO; (m + 1) * pairs];
+    let mut total = vec![DD::ZERO; pairs];
+    let mut pref = vec![DD::ZERO; pairs];
+    let mut acc = DD::ZERO;
+    let mut diag = DD::ZERO;
+    for &i in &order {
+        let (u, v) = (x[2 * i], x[2 * i + 1]);
+        diag = diag + kind.k(u, u) * kind.k(v, v);
+        let r = ys.partition_point(|&t| t < v) + 1; // 1-based rank; prefix <= r is y_j <= v
+        pref.iter_mut().for_each(|p| *p = DD::ZERO);
+        let mut k = r;
+        while k > 0 {
+            for (p, t) in pref.iter_mut().zip(&tree[k * pairs..(k + 1) * pairs]) {
+                *p = *p + *t;
+            }
+            k &= k - 1;
+        }
+        let cx = kind.coef(u, true);
+        let (cle, cgt) = (kind.coef(v, true), kind.coef(v, false));
+        for (ai, &a) in ms.iter().enumerate() {
+            let mut inner = DD::ZERO;
+            for (bi, &b) in ms.iter().enumerate() {
+                let idx = ai * q + bi;
+                inner = inner + cle[b] * pref[idx] + cgt[b] * (total[idx] - pref[idx]);
+            }
+            acc = acc + cx[a] * inner;
+        }
+        // insert point i's moment products
+        let (mx, my) = (moment_values(u), moment_values(v));
+        let prod: Vec<DD> = ms.iter().flat_map(|&a| ms.iter().map(move |&b| (a, b))).map(|(a, b)| mx[a] * my[b]).collect();
+        for (t, p) in total.iter_mut().zip(&prod) {
+            *t = *t + *p;
+        }
+        let mut k = r;
+        while k <= m {
+            for (t, p) in tree[k * pairs..(k + 1) * pairs].iter_mut().zip(&prod) {
+                *t = *t + *p;
+            }
+            k += k & k.wrapping_neg();
+        }
+    }
+    acc.scale(2.0) + diag
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn naive(x: &[f64], d: usize, kind: L2Kind) -> f64 {
+        let n = x.len() / d;
+        let c0 = kind.c0(d).to_f64();
+        let s1: f64 = x.chunks(d).map(|p| p.iter().map(|&v| kind.g(v).to_f64()).product::<f64>()).sum();
+        let mut s2 = 0.0;
+        for p in x.chunks(d) {
+            for q in x.chunks(d) {
+                s2 += p.iter().zip(q).map(|(&a, &b)| kind.k(a, b).to_f64()).product::<f64>();
+            }
+        }
+        c0 - 2.0 * s1 / n as f64 + s2 / (n * n) as f64
+    }
+
+    #[test]
+    fn fast_2d_equals_direct_and_naive() {
+        let mut g = crate::rng::Pcg64::new(3, 0);
+        for kind in [L2Kind::Star, L2Kind::Centered, L2Kind::Wraparound, L2Kind::Mixture, L2Kind::Symmetric] {
+            for n in [32usize, 33, 100, 500] {
+                let x: Vec<f64> = (0..2 * n).map(|i| if i % 7 == 0 { 0.5 } else { (g.below(64) as f64) / 64.0 }).collect();
+                let fast = pair_sum_2d(&x, kind);
+                let direct = pair_sum_direct(&x, 2, kind).unwrap();
+                assert!(((fast - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} n={n}");
+                let v = l2_squared(&x, 2, kind).unwrap();
+                assert!((v - naive(&x, 2, kind)).abs() < 1e-12, "{kind:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn kernel_coefficients_reproduce_the_kernel() {
+        for kind in [L2Kind::Star, L2Kind::Centered, L2Kind::Wraparound, L2Kind::Mixture, L2Kind::Symmetric] {
+            for &(u, v) in &[(0.3, 0.1), (0.3, 0.8), (0.7, 0.7), (0.0, 1.0), (1.0, 0.25)] {
+                let c = kind.coef(u, v <= u);
+                let m = moment_values(v);
+                let via = kind.moments().iter().fold(DD::ZERO, |s, &a| s + c[a] * m[a]);
+                assert!((via - kind.k(u, v)).to_f64().abs() < 1e-30, "{kind:?} {u} {v}");
+            }
+        }
+    }
+}

@@ -1,0 +1,104 @@
+"""Quality metrics of point sets: star, extreme and L2 discrepancies.
+
+>>> import ldsample
+>>> x = ldsample.points("gfsr-set", 16, 2)
+>>> ldsample.discrepancy(x)                  # exact star discrepancy D*_N
+0.125
+>>> ldsample.discrepancy(x, normalized=False)  # the paper's count form N * D*_N
+2.0
+>>> round(ldsample.discrepancy(x, "l2-star"), 12)    # SciPy's convention: L2-star as a root
+0.04515949007
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._api import check_workers
+
+STAR_METHODS = ("star", "star-bound", "extreme")
+L2_METHODS = ("l2-star", "centered", "wraparound", "mixture", "symmetric")
+METHODS = STAR_METHODS + L2_METHODS
+
+
+def as_points(x: Any, what: str = "x") -> np.ndarray:
+    """An (n, d) float64 C array in [0, 1], or a ValueError that says what is wrong."""
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{what} must be a numeric (n, d) array: {exc}") from None
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2:
+        raise ValueError(f"{what} must have shape (n, d); got shape {a.shape}")
+    if a.shape[0] == 0 or a.shape[1] == 0:
+        raise ValueError(f"{what} must hold at least one point of dimension >= 1; got shape {a.shape}")
+    bad = ~np.isfinite(a)
+    if bad.any():
+        i, j = np.argwhere(bad)[0]
+        raise ValueError(f"{what}[{i}, {j}] is {a[i, j]}; points must be finite and in [0, 1]")
+    out = (a < 0) | (a > 1)
+    if out.any():
+        i, j = np.argwhere(out)[0]
+        raise ValueError(f"{what}[{i}, {j}] = {a[i, j]!r} is outside [0, 1]; scale the points into the unit cube first")
+    return np.ascontiguousarray(a)
+
+
+def discrepancy(
+    x: Any,
+    method: str = "star",
+    *,
+    normalized: bool = True,
+    squared: bool | None = None,
+    detail: bool = False,
+    iterations: int | None = None,
+    seed: int = 0,
+    workers: int | None = None,
+) -> float | dict[str, Any]:
+    """The discrepancy of the points `x` (shape (n, d), in [0, 1]).
+
+    Methods:
+    - ``star``: exact star discrepancy D*_N = sup |#(P in [0, t))/N - vol| over anchored
+      boxes (d = 1 closed form; d = 2 O(N^1.5); d >= 3 O(N^(d - 1/2))).
+    - ``star-bound``: threshold accepting (Gnewuch, Wahlstrom, Winzen 2012), a certified lower
+      bound on D* for any d; ``exact`` is False in the detail.
+    - ``extreme``: exact unanchored-box discrepancy in 2D.
+    - ``l2-star``, ``centered``, ``wraparound``, ``mixture``, ``symmetric``: L2 discrepancies,
+      exact to about 1e-25 relative (double-double sums). As in ``scipy.stats.qmc.discrepancy``,
+      L2-star is returned as a root and the others squared; ``squared=True/False`` chooses.
+
+    ``normalized=False`` gives the count form N * D (the paper's), for the star-type methods.
+    ``detail=True`` returns a dict with the value, whether it is exact, and the extremal box.
+    """
+    if method not in METHODS:
+        raise ValueError(f"unknown discrepancy method '{method}'; allowed: {', '.join(METHODS)}")
+    a = as_points(x)
+    n, d = a.shape
+    w = check_workers(workers)
+    if iterations is not None and (not isinstance(iterations, int) or iterations < 1):
+        raise ValueError(f"iterations must be an integer >= 1; got {iterations!r}")
+    raw, exact, corner, closed = _core.discrepancy(a, method, iterations, int(seed), w)
+    info: dict[str, Any] = {"method": method, "n": n, "d": d, "exact": exact}
+    if method in STAR_METHODS:
+        if squared is not None:
+            raise ValueError(f"squared= applies to the L2 methods; {method} is a sup-norm discrepancy")
+        value = raw if normalized else raw * n
+        info["normalized"] = normalized
+        if method == "extreme":
+            info["box"] = {"lower": corner[0::2], "upper": corner[1::2], "closed": closed}
+        else:
+            info["box"] = {"corner": corner, "closed": closed}
+    else:
+        if not normalized:
+            raise ValueError("normalized=False (the count form) applies to the star-type methods, not to L2 discrepancies")
+        sq = (method != "l2-star") if squared is None else bool(squared)
+        value = raw if sq else math.sqrt(max(raw, 0.0))
+        info["squared"] = sq
+    if detail:
+        info["value"] = value
+        return info
+    return value
