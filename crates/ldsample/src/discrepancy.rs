@@ -233,13 +233,64 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
         c.push(z);
         (v, c)
     };
-    let results: Vec<(f64, Vec<f64>)> = if parallel {
-        use rayon::prelude::*;
-        stops.par_iter().map(solve).collect()
-    } else {
-        stops.iter().map(solve).collect()
+    let run = |idx: &[usize]| -> Vec<(f64, Vec<f64>)> {
+        if parallel {
+            use rayon::prelude::*;
+            idx.par_iter().map(|&i| solve(&stops[i])).collect()
+        } else {
+            idx.iter().map(|&i| solve(&stops[i])).collect()
+        }
     };
-    results.into_iter().fold((f64::NEG_INFINITY, Vec::new()), |a, b| if b.0 > a.0 { b } else { a })
+    // Exact values at every r-th stop bound all the others (the value moves by at most the
+    // points added over N one way and by w times the z step the other way), so only stops
+    // whose bound beats the best value found need their own sweep.
+    let l = stops.len();
+    let r = ((l as f64).sqrt() as usize).max(1);
+    let sample: Vec<usize> = (0..l).step_by(r).chain(std::iter::once(l - 1)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+    let mut value: Vec<Option<(f64, Vec<f64>)>> = vec![None; l];
+    for (&i, v) in sample.iter().zip(run(&sample)) {
+        value[i] = Some(v);
+    }
+    let best_of = |value: &[Option<(f64, Vec<f64>)>]| {
+        value.iter().flatten().fold((f64::NEG_INFINITY, Vec::new()), |a, b| if b.0 > a.0 { b.clone() } else { a })
+    };
+    let mut best = best_of(&value);
+    // bound from stop a (earlier) and stop b (later) onto stop i
+    let count = |i: usize| if closed { stops[i].2 } else { stops[i].1 } as f64;
+    let bound = |a: usize, va: f64, i: usize, forward: bool| -> f64 {
+        // forward: from an earlier stop a to a later i; else from a later a to an earlier i
+        let (dz, dc) = if forward { (stops[i].0 - stops[a].0, count(i) - count(a)) } else { (stops[a].0 - stops[i].0, count(a) - count(i)) };
+        match (closed, forward) {
+            (true, true) => va + dc * inv_n,
+            (true, false) => va + w * dz,
+            (false, true) => va + w * dz,
+            (false, false) => va + dc * inv_n,
+        }
+    };
+    let mut cands: Vec<(f64, usize)> = Vec::new();
+    for win in sample.windows(2) {
+        let (a, b) = (win[0], win[1]);
+        let (va, vb) = (value[a].as_ref().unwrap().0, value[b].as_ref().unwrap().0);
+        for i in a + 1..b {
+            let ub = bound(a, va, i, true).min(bound(b, vb, i, false));
+            if ub > best.0 {
+                cands.push((ub, i));
+            }
+        }
+    }
+    cands.sort_by(|p, q| q.0.total_cmp(&p.0).then(p.1.cmp(&q.1)));
+    let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
+    let mut k = 0;
+    while k < cands.len() && cands[k].0 > best.0 {
+        let end = (k + batch).min(cands.len());
+        let idx: Vec<usize> = cands[k..end].iter().filter(|c| c.0 > best.0).map(|c| c.1).collect();
+        for (&i, v) in idx.iter().zip(run(&idx)) {
+            value[i] = Some(v);
+        }
+        best = best_of(&value);
+        k = end;
+    }
+    best
 }
 
 /// The `keep` candidates of least exact 2D star discrepancy, best first (ties by `tie`).
