@@ -12,6 +12,7 @@ from ._core import __version__
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
 from .metrics import discrepancy
 from .search import search_gfsr, search_lattice
+from .stats import cap_discrepancy, min_distance, periodogram, pixel_discrepancy, radial_spectrum, t_value
 
 __all__ = [
     "AnsiRand",
@@ -20,10 +21,16 @@ __all__ = [
     "Random",
     "Sobol",
     "__version__",
+    "cap_discrepancy",
     "catalogue",
     "discrepancy",
     "generator_names",
+    "min_distance",
+    "periodogram",
+    "pixel_discrepancy",
     "points",
+    "radial_spectrum",
     "search_gfsr",
     "search_lattice",
+    "t_value",
 ]

@@ -109,6 +109,60 @@ def cmd_search(a: argparse.Namespace) -> None:
             print(f"# use: ldsample points gfsr-set -n {a.n} --param poly={b['poly']} --param {key}={b[key]}")
 
 
+def _read_points(path: str) -> np.ndarray:
+    """Points from a .npy, .csv (optional header) or whitespace text file, or '-' (stdin text)."""
+    import io
+
+    try:
+        if path == "-":
+            text = sys.stdin.read()
+        elif path.lower().endswith(".npy"):
+            return np.load(path, allow_pickle=False)
+        else:
+            text = Path(path).read_text()
+    except (OSError, ValueError) as exc:
+        raise UserError(f"cannot read points from '{path}': {exc}") from None
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if lines and any(ch.isalpha() for ch in lines[0].replace("e", "").replace("E", "")):
+        lines = lines[1:]  # a CSV header such as x0,x1
+    if not lines:
+        raise UserError(f"'{path}' holds no points")
+    try:
+        sep = "," if "," in lines[0] else None
+        return np.loadtxt(io.StringIO("\n".join(lines)), delimiter=sep, ndmin=2)
+    except ValueError as exc:
+        raise UserError(f"'{path}' is not a table of numbers: {exc}") from None
+
+
+def cmd_discrepancy(a: argparse.Namespace) -> None:
+    from .metrics import discrepancy
+
+    x = _read_points(a.file)
+    kw = {"detail": True, "normalized": not a.count}
+    if a.method in ("l2-star", "centered", "wraparound", "mixture", "symmetric"):
+        kw.pop("normalized")
+        if a.squared is not None:
+            kw["squared"] = a.squared
+    r = discrepancy(x, a.method, **kw)
+    print(repr(r["value"]))
+    if a.detail:
+        for k, v in r.items():
+            if k != "value":
+                print(f"{k}: {v}")
+
+
+def cmd_spectrum(a: argparse.Namespace) -> None:
+    from .plot import plot_spectrum
+    from .stats import periodogram, radial_spectrum
+
+    if not a.output.lower().endswith(".png"):
+        raise UserError(f"-o must name a .png file; got '{a.output}'")
+    x = _read_points(a.file)
+    p = periodogram(x, a.size)
+    out = plot_spectrum(p, radial_spectrum(p), a.output, title=f"{Path(a.file).name}: N = {len(x)}")
+    print(out)
+
+
 def cmd_reproduce(a: argparse.Namespace) -> None:
     from . import reproduce
 
@@ -176,6 +230,25 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--keep", type=_pos_int, default=10, help="results to print (default 10)")
     s.add_argument("--quiet", action="store_true", help="no progress line")
     s.set_defaults(func=cmd_search)
+
+    s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'")
+    s.add_argument("file")
+    s.add_argument("--method", default="star",
+                   choices=["star", "star-bound", "extreme", "l2-star", "centered", "wraparound", "mixture", "symmetric"])
+    g2 = s.add_mutually_exclusive_group()
+    g2.add_argument("--normalized", action="store_true", help="D in [0, 1] (default)")
+    g2.add_argument("--count", action="store_true", help="the count form N * D (star-type methods)")
+    g3 = s.add_mutually_exclusive_group()
+    g3.add_argument("--squared", dest="squared", action="store_const", const=True, default=None, help="L2: the square")
+    g3.add_argument("--root", dest="squared", action="store_const", const=False, help="L2: the root")
+    s.add_argument("--detail", action="store_true", help="also the extremal box and whether the value is exact")
+    s.set_defaults(func=cmd_discrepancy)
+
+    s = sub.add_parser("spectrum", help="periodogram, radial power and anisotropy of 2D points, as a PNG")
+    s.add_argument("file")
+    s.add_argument("--size", type=_pos_int, default=128, help="frequencies per axis (even, default 128)")
+    s.add_argument("-o", "--output", required=True, help="PNG file")
+    s.set_defaults(func=cmd_spectrum)
 
     s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)")
     g = s.add_mutually_exclusive_group()

@@ -58,3 +58,33 @@ def plot_point_sets(
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def plot_spectrum(p: np.ndarray, radial: dict, out: str | Path, title: str = "") -> Path:
+    """Periodogram image (log scale, DC at the centre), radial mean power and anisotropy."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    k = p.shape[0]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4.2))
+    shown = p.copy()
+    shown[k // 2, k // 2] = np.nan  # the DC term (N) would flatten the colour scale
+    im = ax[0].imshow(np.log10(np.maximum(shown.T, 1e-3)), origin="lower", cmap="gray",
+                      extent=(-k / 2, k / 2, -k / 2, k / 2))
+    ax[0].set_title("periodogram (log10)")
+    ax[0].set_xlabel("k1")
+    ax[0].set_ylabel("k2")
+    fig.colorbar(im, ax=ax[0], fraction=0.046)
+    ax[1].plot(radial["radius"], radial["mean"], lw=1)
+    ax[1].axhline(1.0, color="0.6", lw=0.8, ls="--")
+    ax[1].set_title("radial mean power")
+    ax[1].set_xlabel("|k|")
+    ax[2].plot(radial["radius"], radial["anisotropy_db"], lw=1)
+    ax[2].set_title("anisotropy (dB)")
+    ax[2].set_xlabel("|k|")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

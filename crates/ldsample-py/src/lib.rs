@@ -194,6 +194,80 @@ fn discrepancy(
     Ok((r.value, r.exact, r.corner, r.closed))
 }
 
+/// Per-pixel discrepancy of a generator over a width x height image; row-major values.
+#[pyfunction]
+#[pyo3(signature = (name, spp, width, height, strategy="seed", scramble="none", seed=0, method="star", params=None, workers=None))]
+#[allow(clippy::too_many_arguments)]
+fn pixel_discrepancy<'py>(
+    py: Python<'py>,
+    name: &str,
+    spp: u64,
+    width: usize,
+    height: usize,
+    strategy: &str,
+    scramble: &str,
+    seed: u64,
+    method: &str,
+    params: Option<&Bound<'_, PyDict>>,
+    workers: Option<usize>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let p = to_params(params)?;
+    let st = ldsample::pixel::Strategy::parse(strategy).map_err(to_py)?;
+    let (name, scramble, method) = (name.to_string(), scramble.to_string(), method.to_string());
+    let v = py
+        .allow_threads(move || with_workers(workers, || ldsample::pixel::pixel_discrepancy(&name, &scramble, seed, spp, &p, width, height, st, &method)))
+        .map_err(to_py)?
+        .map_err(to_py)?;
+    Ok(v.into_pyarray(py).reshape([height, width])?)
+}
+
+/// K x K periodogram of (n, 2) points.
+#[pyfunction]
+#[pyo3(signature = (x, size, workers=None))]
+fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: usize, workers: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = x.as_array();
+    if a.ncols() != 2 {
+        return Err(PyValueError::new_err(format!("periodogram needs (n, 2) points; got d = {}", a.ncols())));
+    }
+    let flat: Vec<f64> = a.iter().copied().collect();
+    let p = py.allow_threads(move || with_workers(workers, || ldsample::spectrum::periodogram(&flat, size))).map_err(to_py)?.map_err(to_py)?;
+    Ok(p.into_pyarray(py).reshape([size, size])?)
+}
+
+/// t-value of a base-2 digital net given as its 2^m points as uint32 words.
+#[pyfunction]
+fn t_value(py: Python<'_>, words: numpy::PyReadonlyArray2<'_, u32>, m: usize) -> PyResult<usize> {
+    let a = words.as_array();
+    let s = a.ncols();
+    let flat: Vec<u32> = a.iter().copied().collect();
+    py.allow_threads(move || {
+        let cols = ldsample::netq::net_matrices(&flat, s, m)?;
+        ldsample::netq::t_value(&cols, m)
+    })
+    .map_err(to_py)
+}
+
+/// Minimum toroidal distance of (n, 2) or (n, 3) points.
+#[pyfunction]
+fn min_distance(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
+    let a = x.as_array();
+    let d = a.ncols();
+    let flat: Vec<f64> = a.iter().copied().collect();
+    py.allow_threads(move || ldsample::netq::min_toroidal_distance(&flat, d)).map_err(to_py)
+}
+
+/// Squared L2 spherical-cap discrepancy of (n, 3) unit vectors.
+#[pyfunction]
+#[pyo3(signature = (x, workers=None))]
+fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers: Option<usize>) -> PyResult<f64> {
+    let a = x.as_array();
+    if a.ncols() != 3 {
+        return Err(PyValueError::new_err(format!("cap discrepancy needs (n, 3) unit vectors; got d = {}", a.ncols())));
+    }
+    let flat: Vec<f64> = a.iter().copied().collect();
+    py.allow_threads(move || with_workers(workers, || ldsample::sphere::cap_discrepancy_squared(&flat))).map_err(to_py)?.map_err(to_py)
+}
+
 /// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
 #[pyfunction]
 fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
@@ -246,6 +320,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
     m.add_function(wrap_pyfunction!(star_discrepancy_exact, m)?)?;
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(pixel_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(periodogram, m)?)?;
+    m.add_function(wrap_pyfunction!(t_value, m)?)?;
+    m.add_function(wrap_pyfunction!(min_distance, m)?)?;
+    m.add_function(wrap_pyfunction!(cap_discrepancy, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -1,0 +1,118 @@
+"""Point-set statistics beyond discrepancy: per-pixel discrepancy, spectra, minimum distance,
+t-values and the spherical-cap discrepancy.
+
+>>> import ldsample
+>>> ldsample.t_value(ldsample.points("sobol", 256, 2, dtype="uint32"))
+0
+>>> p = ldsample.periodogram(ldsample.points("random", 1024, 2, seed=1), size=16)
+>>> p.shape, float(p[8, 8])                       # the DC term is N
+((16, 16), 1024.0)
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._api import check_int, check_seed, check_workers
+from .metrics import as_points
+
+
+def pixel_discrepancy(
+    name: str,
+    spp: int,
+    width: int = 256,
+    height: int = 256,
+    *,
+    strategy: str = "seed",
+    scramble: str = "none",
+    seed: int = 0,
+    method: str = "star",
+    workers: int | None = None,
+    **params: Any,
+) -> dict[str, Any]:
+    """The discrepancy of every pixel's spp-point set over a width x height image (the paper's
+    Table 3), in parallel. ``strategy``: ``same`` (one set for every pixel), ``seed`` (pixel p
+    uses seed hash(seed, p)) or ``stream`` (pixel p takes rows p*spp.. of one sequence).
+    Returns the (height, width) ``values`` with their mean, max, min, std and quartiles."""
+    spp = check_int(spp, "spp", 1)
+    width = check_int(width, "width", 1)
+    height = check_int(height, "height", 1)
+    seed = check_seed(seed) or 0
+    v = _core.pixel_discrepancy(name, spp, width, height, strategy, scramble, seed, method, params, check_workers(workers))
+    q = np.quantile(v, [0.05, 0.25, 0.5, 0.75, 0.95])
+    return {
+        "values": v, "mean": float(v.mean()), "max": float(v.max()), "min": float(v.min()), "std": float(v.std()),
+        "quantiles": dict(zip(("p05", "p25", "median", "p75", "p95"), map(float, q))),
+        "name": name, "spp": spp, "width": width, "height": height, "strategy": strategy, "scramble": scramble,
+        "method": method,
+    }
+
+
+def periodogram(x: Any, size: int = 128, *, workers: int | None = None) -> np.ndarray:
+    """P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N for integer k in [-size/2, size/2)^2, exact.
+    Row index k1 + size/2 (k1 along x), column k2 + size/2. Pass a list of point sets to
+    average their periodograms."""
+    if isinstance(x, (list, tuple)) and len(x) and np.ndim(x[0]) == 2:
+        return np.mean([periodogram(s, size, workers=workers) for s in x], axis=0)
+    a = as_points(x)
+    if a.shape[1] != 2:
+        raise ValueError(f"periodogram needs 2D points (n, 2); got shape {a.shape}")
+    size = check_int(size, "size", 2)
+    return _core.periodogram(a, size, check_workers(workers))
+
+
+def radial_spectrum(p: np.ndarray) -> dict[str, np.ndarray]:
+    """Radial mean power and anisotropy (Lagae & Dutre 2008: variance over squared mean per
+    integer-radius annulus, in dB) of a periodogram from `periodogram`; DC excluded."""
+    p = np.asarray(p, dtype=np.float64)
+    k = p.shape[0]
+    if p.ndim != 2 or p.shape[1] != k or k % 2:
+        raise ValueError(f"expected a square periodogram of even size; got shape {p.shape}")
+    f = np.arange(k) - k // 2
+    r = np.rint(np.hypot(*np.meshgrid(f, f, indexing="ij"))).astype(int)
+    rmax = k // 2
+    radius = np.arange(1, rmax)
+    mean = np.array([p[r == q].mean() for q in radius])
+    var = np.array([p[r == q].var() for q in radius])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        aniso = 10 * np.log10(var / mean**2)
+    return {"radius": radius, "mean": mean, "anisotropy_db": aniso}
+
+
+def t_value(words: Any) -> int:
+    """The t-value of a base-2 digital net given as its 2^m points as uint32 words (shape
+    (2^m, s), e.g. ``points("sobol", 2**m, s, dtype="uint32")``), from its generator matrices."""
+    w = np.ascontiguousarray(np.asarray(words))
+    if w.dtype != np.uint32 or w.ndim != 2:
+        raise ValueError(f"t_value needs a (2^m, s) uint32 array of digital-net words; got {w.dtype} of shape {w.shape}")
+    n = w.shape[0]
+    if n < 2 or n & (n - 1):
+        raise ValueError(f"a digital net has 2^m points; got {n}")
+    return _core.t_value(w, n.bit_length() - 1)
+
+
+def min_distance(x: Any, *, normalized: bool = True) -> float:
+    """Minimum toroidal distance between points (2D or 3D). ``normalized`` divides by the
+    densest-packing bound: sqrt(2 / (sqrt(3) N)) in 2D (hexagonal lattice), and
+    (sqrt(2) / N)^(1/3) in 3D (face-centred cubic)."""
+    a = as_points(x)
+    n, d = a.shape
+    v = _core.min_distance(a)
+    if not normalized:
+        return v
+    bound = math.sqrt(2.0 / (math.sqrt(3.0) * n)) if d == 2 else (math.sqrt(2.0) / n) ** (1.0 / 3.0)
+    return v / bound
+
+
+def cap_discrepancy(x: Any, *, squared: bool = False, workers: int | None = None) -> float:
+    """L2 spherical-cap discrepancy of unit vectors (n, 3), exact via Stolarsky's invariance
+    principle: D^2 = 1/3 - (1/(4 N^2)) sum |x_i - x_j|."""
+    a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
+    if a.ndim != 2 or a.shape[1] != 3 or a.shape[0] == 0:
+        raise ValueError(f"cap_discrepancy needs (n, 3) unit vectors; got shape {a.shape}")
+    v = _core.cap_discrepancy(a, check_workers(workers))
+    return v if squared else math.sqrt(max(v, 0.0))
