@@ -77,3 +77,22 @@ def test_search_commands():
     assert "x^4 + x + 1" in out and "poly=19 --param delay=2" in out
     bad = run("search", "gfsr", "-n", "100", ok=False)
     assert bad.returncode == 2 and "power of two" in bad.stderr
+
+
+def test_discrepancy_and_spectrum_commands(tmp_path):
+    f = tmp_path / "p.npy"
+    x = ldsample.points("gfsr-set", 64, 2)
+    np.save(f, x)
+    out = run("discrepancy", str(f), "--detail").stdout.splitlines()
+    assert float(out[0]) == ldsample.discrepancy(x) and "exact: True" in out
+    assert float(run("discrepancy", str(f), "--count").stdout) == pytest.approx(64 * ldsample.discrepancy(x))
+    csv = tmp_path / "p.csv"
+    csv.write_text(run("points", "sobol", "-n", "32", "--format", "csv").stdout)
+    assert float(run("discrepancy", str(csv), "--method", "centered").stdout) > 0
+    png = tmp_path / "s.png"
+    run("spectrum", str(f), "--size", "32", "-o", str(png))
+    assert png.stat().st_size > 1000
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0.5 0.5\n0.2 nan\n")
+    r = run("discrepancy", str(bad), ok=False)
+    assert r.returncode == 2 and "finite" in r.stderr
