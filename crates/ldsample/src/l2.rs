@@ -145,7 +145,11 @@ pub fn check_points(x: &[f64], d: usize) -> Result<usize> {
 pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let n = check_points(x, d)?;
     let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));
-    let pairs = if d == 2 && n >= 32 { pair_sum_2d(x, kind) } else { pair_sum_direct(x, d, kind)? };
+    let pairs = match (d, kind) {
+        (2, L2Kind::Star) if n >= 32 => pair_sum_star_2d(x),
+        (2, _) if n >= 32 => pair_sum_2d(x, kind),
+        _ => pair_sum_direct(x, d, kind)?,
+    };
     let nf = n as f64;
     let d2 = kind.c0(d) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
     Ok(d2.to_f64())
@@ -179,6 +183,49 @@ pub fn pair_sum_direct(x: &[f64], d: usize, kind: L2Kind) -> Result<DD> {
         })
         .collect();
     Ok(rows.into_iter().fold(DD::ZERO, |a, b| a + b))
+}
+
+/// Warnock's pair sum in 2D in O(N log N) (Heinrich 1996): with the points sorted by x, point
+/// i and an earlier j contribute (1 - x_i)(1 - y_i) if y_j <= y_i and (1 - x_i)(1 - y_j)
+/// otherwise, so a count Fenwick tree and a double-double one of (1 - y_j) over y-ranks suffice.
+fn pair_sum_star_2d(x: &[f64]) -> DD {
+    let n = x.len() / 2;
+    // y-ranks (ties share a rank) from one sort of (y, index)
+    let mut by_y: Vec<(f64, u32)> = (0..n).map(|i| (x[2 * i + 1], i as u32)).collect();
+    by_y.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut rank = vec![0u32; n];
+    let mut m = 0usize;
+    for (k, &(y, i)) in by_y.iter().enumerate() {
+        if k == 0 || y != by_y[k - 1].0 {
+            m += 1;
+        }
+        rank[i as usize] = m as u32;
+    }
+    let mut order: Vec<(f64, f64, usize)> = (0..n).map(|i| (x[2 * i], x[2 * i + 1], rank[i] as usize)).collect();
+    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut cnt = vec![0u32; m + 1];
+    let mut sum = vec![DD::ZERO; m + 1];
+    let (mut total, mut acc, mut diag) = (DD::ZERO, DD::ZERO, DD::ZERO);
+    for &(u, v, r) in &order {
+        let (ou, ov) = (DD::diff(1.0, u), DD::diff(1.0, v));
+        diag = diag + ou * ov;
+        let (mut c, mut sl) = (0u32, DD::ZERO);
+        let mut k = r;
+        while k > 0 {
+            c += cnt[k];
+            sl = sl + sum[k];
+            k &= k - 1;
+        }
+        acc = acc + ou * (ov * c as f64 + (total - sl));
+        total = total + ov;
+        let mut k = r;
+        while k <= m {
+            cnt[k] += 1;
+            sum[k] = sum[k] + ov;
+            k += k & k.wrapping_neg();
+        }
+    }
+    acc.scale(2.0) + diag
 }
 
 /// The O(N log N) pair sum in 2D.
@@ -260,7 +307,8 @@ mod tests {
         for kind in [L2Kind::Star, L2Kind::Centered, L2Kind::Wraparound, L2Kind::Mixture, L2Kind::Symmetric] {
             for n in [32usize, 33, 100, 500] {
                 let x: Vec<f64> = (0..2 * n).map(|i| if i % 7 == 0 { 0.5 } else { (g.below(64) as f64) / 64.0 }).collect();
-                let fast = pair_sum_2d(&x, kind);
+                let fast = if kind == L2Kind::Star { pair_sum_star_2d(&x) } else { pair_sum_2d(&x, kind) };
+                assert!(((pair_sum_2d(&x, kind) - fast).to_f64() / fast.to_f64()).abs() < 1e-28);
                 let direct = pair_sum_direct(&x, 2, kind).unwrap();
                 assert!(((fast - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} n={n}");
                 let v = l2_squared(&x, 2, kind).unwrap();
