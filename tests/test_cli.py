@@ -68,6 +68,15 @@ def test_reproduce_tiny(tmp_path):
     assert "report written to" in out
     assert (tmp_path / "r" / "figures" / "point_sets.png").exists()
     assert (tmp_path / "r" / "summary.json").exists()
+    import csv
+    import json
+    import math
+
+    rows = list(csv.DictReader(open(tmp_path / "r" / "data" / "table3_discrepancy.csv")))
+    assert {r["pattern"] for r in rows} >= {"Sobol", "GFSR", "Good Lattice Points", "Hammersley", "rand() (HP-UX)", "Jittered"}
+    assert all(math.isfinite(float(r["star_mean"])) and 0 < float(r["star_mean"]) <= 1 for r in rows)
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    assert set(summary["sections"]) == {"figures", "discrepancy"}
 
 
 def test_search_commands():

@@ -2,7 +2,7 @@
 
 Each section is a pure function of its parameters that writes into the output folder and
 returns a short summary; the report collects them. Sections land as their issues do:
-today the point-set figures (the paper's Figs. 1-5).
+today the point-set figures (the paper's Figs. 1-5) and the per-pixel discrepancy (Table 3).
 """
 
 from __future__ import annotations
@@ -40,13 +40,86 @@ FIGURE_GENERATORS = [
 class Preset:
     name: str
     figure_sizes: tuple[int, ...]
+    pixels: int  # the per-pixel discrepancy image is pixels x pixels
+    spp: tuple[int, ...]
 
 
 PRESETS = {
-    "tiny": Preset("tiny", (16,)),
-    "quick": Preset("quick", (16, 64)),
-    "full": Preset("full", (16, 64, 256)),
+    "tiny": Preset("tiny", (16,), 4, (16, 64)),
+    "quick": Preset("quick", (16, 64), 32, (16, 64, 256)),
+    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256)),
 }
+
+# Table 3 of the paper (SEED.md): per-pixel discrepancy over 256 x 256 pixels. The paper does
+# not say which discrepancy; its values sit below our L2-star and far below our D*, so both
+# are reported beside it.
+PAPER_TABLE3 = {
+    "Sobol": (0.027519, 0.007785, 0.002139),
+    "GFSR": (0.027524, 0.007887, 0.002575),
+    "Good Lattice Points": (0.042400, 0.011252, 0.003330),
+    "Hammersley": (0.043744, 0.013054, 0.003513),
+    "rand() (HP-UX)": (0.087642, 0.060689, 0.053967),
+    "Jittered": (0.041541, 0.015237, 0.005717),
+}
+
+# (row label, generator, randomization, pixel strategy, params): the paper's rows first.
+TABLE3_ROWS = [
+    ("Sobol", "sobol", "none", "same", {}),
+    ("GFSR", "gfsr-set", "none", "same", {}),
+    ("Good Lattice Points", "lattice", "none", "same", {}),
+    ("Hammersley", "hammersley", "none", "same", {}),
+    ("rand() (HP-UX)", "ansi-rand", "none", "stream", {}),
+    ("Jittered", "jittered", "none", "seed", {}),
+    ("GFSR M521 stream", "gfsr", "none", "stream", {}),
+    ("Sobol, Owen-scrambled", "sobol", "owen", "seed", {}),
+    ("N-rooks", "n-rooks", "none", "seed", {}),
+]
+
+
+def kendall_tau(a: list[float], b: list[float]) -> float:
+    """Kendall's tau-a between two rankings (no external dependency)."""
+    n = len(a)
+    s = 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            s += (1 if (a[i] - a[j]) * (b[i] - b[j]) > 0 else -1 if (a[i] - a[j]) * (b[i] - b[j]) < 0 else 0)
+    return 2 * s / (n * (n - 1)) if n > 1 else float("nan")
+
+
+def section_discrepancy(out: Path, preset: Preset, seed: int) -> dict:
+    """Table 3: mean per-pixel discrepancy (exact D* and L2-star) of every generator."""
+    from .stats import pixel_discrepancy
+
+    rows = []
+    for label, name, scramble, strategy, params in TABLE3_ROWS:
+        for spp in preset.spp:
+            if name == "jittered" and round(spp ** 0.5) ** 2 != spp:
+                continue
+            cell = {"pattern": label, "generator": name, "scramble": scramble, "strategy": strategy, "spp": spp}
+            for method in ("star", "l2-star"):
+                r = pixel_discrepancy(name, spp, preset.pixels, preset.pixels, strategy=strategy, scramble=scramble,
+                                      seed=seed, method=method, **params)
+                v = r["values"] if method == "star" else r["values"] ** 0.5
+                cell[f"{method}_mean"] = float(v.mean())
+                cell[f"{method}_max"] = float(v.max())
+            paper = PAPER_TABLE3.get(label)
+            cell["paper"] = paper[(16, 64, 256).index(spp)] if paper and spp in (16, 64, 256) else None
+            rows.append(cell)
+    data = out / "data"
+    data.mkdir(parents=True, exist_ok=True)
+    import csv
+
+    with open(data / "table3_discrepancy.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    agreement = {}
+    for spp in preset.spp:
+        both = [r for r in rows if r["spp"] == spp and r["paper"] is not None]
+        if len(both) >= 3:
+            agreement[spp] = {m: kendall_tau([r["paper"] for r in both], [r[f"{m}_mean"] for r in both])
+                              for m in ("star", "l2-star")}
+    return {"csv": "data/table3_discrepancy.csv", "pixels": preset.pixels, "rows": rows, "kendall_tau_vs_paper": agreement}
 
 
 def section_figures(out: Path, preset: Preset, seed: int) -> dict:
@@ -68,7 +141,10 @@ def section_figures(out: Path, preset: Preset, seed: int) -> dict:
     }
 
 
-SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {"figures": section_figures}
+SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {
+    "figures": section_figures,
+    "discrepancy": section_discrepancy,
+}
 
 
 def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] | None = None,
