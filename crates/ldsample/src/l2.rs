@@ -148,7 +148,16 @@ pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let pairs = match (d, kind) {
         (2, L2Kind::Star) if n >= 32 => pair_sum_star_2d(x),
         (2, _) if n >= 32 => pair_sum_2d(x, kind),
-        _ => pair_sum_direct(x, d, kind)?,
+        _ => {
+            let n = x.len() / d;
+            let work = n as u128 * n as u128 * d as u128 / 2;
+            if work > 400_000_000_000 {
+                return Err(Error::too_large(format!(
+                    "L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms (the fast O(n log n) path is for d = 2)"
+                )));
+            }
+            crate::l2_direct::pair_sum(x, d, kind)
+        }
     };
     let nf = n as f64;
     let d2 = kind.c0(d) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
@@ -310,6 +319,8 @@ mod tests {
                 let fast = if kind == L2Kind::Star { pair_sum_star_2d(&x) } else { pair_sum_2d(&x, kind) };
                 assert!(((pair_sum_2d(&x, kind) - fast).to_f64() / fast.to_f64()).abs() < 1e-28);
                 let direct = pair_sum_direct(&x, 2, kind).unwrap();
+                let lanes = crate::l2_direct::pair_sum(&x, 2, kind);
+                assert!(((lanes - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} lanes");
                 assert!(((fast - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} n={n}");
                 let v = l2_squared(&x, 2, kind).unwrap();
                 assert!((v - naive(&x, 2, kind)).abs() < 1e-12, "{kind:?}");

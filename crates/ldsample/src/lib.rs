@@ -20,6 +20,7 @@ pub mod gfsr_set;
 pub mod generator;
 pub mod halton;
 pub mod l2;
+pub mod l2_direct;
 pub mod lattice;
 pub mod limits;
 pub mod netq;
