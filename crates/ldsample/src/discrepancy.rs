@@ -356,7 +356,7 @@ fn flush(below: &mut [f64], added: &mut [u32]) {
 
 /// Eight independent running maxima, so the loop vectorises without reassociating anything.
 #[inline(always)]
-fn lane_max(n: usize, f: impl Fn(usize) -> f64) -> f64 {
+pub(crate) fn lane_max(n: usize, f: impl Fn(usize) -> f64) -> f64 {
     let mut acc = [f64::NEG_INFINITY; 8];
     let full = n / 8 * 8;
     for base in (0..full).step_by(8) {

@@ -9,7 +9,8 @@
 //! query O(N / block) plus pointer moves: O(N^1.5) in all.
 
 /// Lines value_j(X) = sign * cnt_j * inv_n + X * slope_j, slopes strictly increasing in the
-/// hull order, maximised at non-decreasing X.
+/// hull order, maximised at non-decreasing X. Each block caches its current envelope line and
+/// the step to the next one in flat arrays, so a query is two vectorised passes over blocks.
 struct Blocked {
     sign: f64,
     inv_n: f64,
@@ -22,6 +23,12 @@ struct Blocked {
     ptr: Vec<usize>,
     /// whether lines run in increasing slope order with j (else decreasing)
     ascending: bool,
+    cur_j: Vec<u32>,
+    cur_cnt: Vec<u32>,
+    cur_sl: Vec<f64>,
+    /// value(next) - value(current) = step_c + X * step_s (step_c = -inf: no next line)
+    step_c: Vec<f64>,
+    step_s: Vec<f64>,
 }
 
 impl Blocked {
@@ -39,6 +46,11 @@ impl Blocked {
             hull: vec![Vec::new(); blocks],
             ptr: vec![0; blocks],
             ascending,
+            cur_j: vec![0; blocks],
+            cur_cnt: vec![0; blocks],
+            cur_sl: vec![0.0; blocks],
+            step_c: vec![f64::NEG_INFINITY; blocks],
+            step_s: vec![0.0; blocks],
         };
         for k in 0..blocks {
             b.rebuild(k);
@@ -49,6 +61,25 @@ impl Blocked {
     #[inline]
     fn intercept(&self, j: usize) -> f64 {
         self.sign * self.cnt[j] as f64 * self.inv_n
+    }
+
+    /// Refreshes block k's cached current line and step after its pointer moved.
+    #[inline]
+    fn cache(&mut self, k: usize) {
+        let h = &self.hull[k];
+        let p = self.ptr[k];
+        let j = h[p] as usize;
+        self.cur_j[k] = j as u32;
+        self.cur_cnt[k] = self.cnt[j];
+        self.cur_sl[k] = self.slope[j];
+        if p + 1 < h.len() {
+            let q = h[p + 1] as usize;
+            self.step_c[k] = self.sign * (self.cnt[q] as f64 - self.cnt[j] as f64) * self.inv_n;
+            self.step_s[k] = self.slope[q] - self.slope[j];
+        } else {
+            self.step_c[k] = f64::NEG_INFINITY;
+            self.step_s[k] = 0.0;
+        }
     }
 
     fn rebuild(&mut self, k: usize) {
@@ -73,6 +104,7 @@ impl Blocked {
         }
         self.hull[k] = h;
         self.ptr[k] = 0;
+        self.cache(k);
     }
 
     /// cnt_j += 1 for every j >= r.
@@ -95,33 +127,30 @@ impl Blocked {
         }
     }
 
-    /// max_j value_j(x) and its j.
-    fn query(&mut self, x: f64) -> (f64, usize) {
-        let (mut best, mut at) = (f64::NEG_INFINITY, 0usize);
-        for k in 0..self.hull.len() {
-            let h = &self.hull[k];
-            let mut p = self.ptr[k];
-            let val = |j: u32| self.sign * self.cnt[j as usize] as f64 * self.inv_n + x * self.slope[j as usize];
-            let mut v = val(h[p]);
-            while p + 1 < h.len() {
-                let w = val(h[p + 1]);
-                if w >= v {
-                    p += 1;
-                    v = w;
-                } else {
-                    break;
+    /// max_j value_j(x), and the j of a maximum when it exceeds `above`.
+    fn query(&mut self, x: f64, above: f64) -> (f64, Option<usize>) {
+        let nb = self.hull.len();
+        // pass 1: which pointers must move (rare); vectorised test, scalar moves
+        let moves = (0..nb).filter(|&b| self.step_c[b] + x * self.step_s[b] >= 0.0).count();
+        if moves > 0 {
+            for b in 0..nb {
+                while self.step_c[b] + x * self.step_s[b] >= 0.0 {
+                    self.ptr[b] += 1;
+                    self.cache(b);
                 }
             }
-            self.ptr[k] = p;
-            // the block's lazy count shifts every intercept by the same amount
-            let j = h[p] as usize;
-            let full = self.sign * (self.cnt[j] + self.lazy[k]) as f64 * self.inv_n + x * self.slope[j];
-            if full > best {
-                best = full;
-                at = j;
-            }
         }
-        (best, at)
+        // pass 2: the best current line over all blocks
+        let (sign, inv_n) = (self.sign, self.inv_n);
+        let (cc, lz, sl) = (&self.cur_cnt[..nb], &self.lazy[..nb], &self.cur_sl[..nb]);
+        let val = |b: usize| sign * (cc[b] + lz[b]) as f64 * inv_n + x * sl[b];
+        let best = crate::discrepancy::lane_max(nb, val);
+        if best > above {
+            let b = (0..nb).find(|&b| val(b) == best).unwrap_or(0);
+            (best, Some(self.cur_j[b] as usize))
+        } else {
+            (best, None)
+        }
     }
 }
 
@@ -145,8 +174,7 @@ pub(crate) fn sweep_2d(pts: &[(f64, usize)], ys: &[f64], inv_n: f64, w: f64, clo
     let mut lines = Blocked::new(slopes, sign, inv_n, !closed);
     let (mut best, mut i) = ((f64::NEG_INFINITY, [0.0, 0.0]), 0);
     let mut visit = |x: f64, lines: &mut Blocked| {
-        let (v, j) = lines.query(x);
-        if v > best.0 {
+        if let (v, Some(j)) = lines.query(x, best.0) {
             best = (v, [x, ys[j]]);
         }
     };
