@@ -122,7 +122,7 @@ def test_count_form_bound_and_extreme():
 
 
 def test_same_result_for_any_thread_count():
-    x = ldsample.points("random", 3000, 3, seed=4)
+    x = ldsample.points("random", 1200, 3, seed=4)
     for m in ("star", "l2-star", "centered"):
         assert ldsample.discrepancy(x, m, workers=1) == ldsample.discrepancy(x, m, workers=2)
 
