@@ -101,6 +101,8 @@ def test_discrepancy_and_spectrum_commands(tmp_path):
     png = tmp_path / "s.png"
     run("spectrum", str(f), "--size", "32", "-o", str(png))
     assert png.stat().st_size > 1000
+    run("spectrum", "--generator", "sobol", "-n", "256", "--scramble", "owen", "--realizations", "3", "--size", "32", "-o", str(png))
+    assert run("spectrum", "-o", str(png), ok=False).returncode == 2
     bad = tmp_path / "bad.txt"
     bad.write_text("0.5 0.5\n0.2 nan\n")
     r = run("discrepancy", str(bad), ok=False)

@@ -157,10 +157,22 @@ def cmd_spectrum(a: argparse.Namespace) -> None:
 
     if not a.output.lower().endswith(".png"):
         raise UserError(f"-o must name a .png file; got '{a.output}'")
-    x = _read_points(a.file)
-    p = periodogram(x, a.size)
-    out = plot_spectrum(p, radial_spectrum(p), a.output, title=f"{Path(a.file).name}: N = {len(x)}")
-    print(out)
+    if (a.file is None) == (a.generator is None):
+        raise UserError("give either a points FILE or --generator NAME (with -n)")
+    if a.file is not None:
+        x = _read_points(a.file)
+        p = periodogram(x, a.size)
+        title = f"{Path(a.file).name}: N = {len(x)}"
+    else:
+        from . import points
+
+        if a.n is None:
+            raise UserError("--generator needs -n (points per realization)")
+        sets = [points(a.generator, a.n, 2, scramble=a.scramble, seed=a.seed + k, **_parse_params(a.param))
+                for k in range(a.realizations)]
+        p = periodogram(sets, a.size)
+        title = f"{a.generator} ({a.scramble}): N = {a.n}, {a.realizations} realization(s)"
+    print(plot_spectrum(p, radial_spectrum(p), a.output, title=title))
 
 
 def cmd_reproduce(a: argparse.Namespace) -> None:
@@ -245,7 +257,13 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_discrepancy)
 
     s = sub.add_parser("spectrum", help="periodogram, radial power and anisotropy of 2D points, as a PNG")
-    s.add_argument("file")
+    s.add_argument("file", nargs="?", default=None, help="points (txt, csv, npy, '-'); or use --generator")
+    s.add_argument("--generator", default=None, help="draw the points from a generator instead")
+    s.add_argument("-n", type=_pos_int, default=None, help="--generator: points per realization")
+    s.add_argument("--realizations", type=_pos_int, default=1, help="--generator: periodograms averaged (seeds seed..)")
+    s.add_argument("--scramble", default="none")
+    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
     s.add_argument("--size", type=_pos_int, default=128, help="frequencies per axis (even, default 128)")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_spectrum)
