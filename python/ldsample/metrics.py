@@ -7,7 +7,7 @@
 >>> ldsample.discrepancy(x, normalized=False)  # the paper's count form N * D*_N
 2.0
 >>> round(ldsample.discrepancy(x, "l2-star"), 12)    # SciPy's convention: L2-star as a root
-0.04515949007
+0.045159490074
 """
 
 from __future__ import annotations
