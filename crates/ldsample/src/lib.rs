@@ -28,6 +28,7 @@ pub mod parallel;
 pub mod pixel;
 pub mod poisson;
 pub mod radical;
+pub mod render;
 pub mod rng;
 pub mod scramble;
 pub mod sobol;

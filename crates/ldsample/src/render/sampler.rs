@@ -1,0 +1,148 @@
+//! The pixel-sampler interface: the k-th sample of pixel (x, y) in every dimension. The
+//! renderer reaches samples only through it, so later strategies (lookup tables, blue-noise
+//! orderings) plug in here. Strategies for spreading one generator over many pixels:
+//! - `same`: one pattern in every pixel (the paper's likely protocol, with its artifacts);
+//! - `shift`: the pattern plus a per-pixel Cranley-Patterson shift from a hash of the pixel;
+//! - `scramble`: a per-pixel seed for the generator's randomization (Owen, digit permutation...);
+//!   base-2 Sobol takes a fast path that scrambles one shared pattern with the pixel's keys,
+//!   bit-identical to building the generator with that seed;
+//! - `global`: one sequence over the whole image plane (handled by the renderer).
+
+use crate::error::{Error, Result};
+use crate::generator::{Generator, Output, Params, Value};
+use crate::rng::{hash3, u64_to_unit_f64};
+use crate::scramble::Base2Kind;
+
+const PURPOSE_PIXEL_SHIFT: u64 = 0x5053_4846;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Strategy {
+    Same,
+    Shift,
+    Scramble,
+    Global,
+}
+
+impl Strategy {
+    pub const NAMES: [&'static str; 4] = ["same", "shift", "scramble", "global"];
+    pub fn parse(s: &str) -> Result<Self> {
+        Ok(match s {
+            "same" => Strategy::Same,
+            "shift" => Strategy::Shift,
+            "scramble" => Strategy::Scramble,
+            "global" => Strategy::Global,
+            _ => return Err(Error::unknown(format!("unknown pixel-sampler strategy '{s}'; allowed: {}", Self::NAMES.join(", ")))),
+        })
+    }
+}
+
+/// What a sampler is built from.
+#[derive(Debug, Clone)]
+pub struct SamplerSpec {
+    pub name: String,
+    pub scramble: String,
+    pub seed: u64,
+    pub spp: usize,
+    pub dims: usize,
+    pub strategy: Strategy,
+    pub params: Params,
+}
+
+pub struct PixelSampler {
+    spec: SamplerSpec,
+    width: usize,
+    /// same / shift: the spp x dims pattern
+    pattern: Vec<f64>,
+    /// scramble fast path: unscrambled Sobol words and the randomization
+    words: Option<(Vec<u32>, Base2Kind)>,
+}
+
+impl PixelSampler {
+    pub fn new(spec: SamplerSpec, width: usize) -> Result<Self> {
+        if spec.spp == 0 {
+            return Err(Error::invalid("spp must be >= 1"));
+        }
+        if spec.strategy == Strategy::Global {
+            return Err(Error::invalid("the global strategy is one sequence over the image; the renderer handles it"));
+        }
+        let n = spec.spp as u64;
+        let mut s = PixelSampler { spec, width, pattern: Vec::new(), words: None };
+        let sp = &s.spec;
+        match sp.strategy {
+            Strategy::Same | Strategy::Shift => {
+                let g = Generator::new(&sp.name, sp.dims, &sp.scramble, Some(sp.seed), Some(n), &sp.params)?;
+                let mut p = vec![0.0; sp.spp * sp.dims];
+                g.fill(0, Output::F64(&mut p))?;
+                s.pattern = p;
+            }
+            Strategy::Scramble => {
+                // validates the parameters once, with a clear error
+                Generator::new(&sp.name, sp.dims, &sp.scramble, Some(sp.seed), Some(n), &sp.params)?;
+                let plain_sobol = sp.name == "sobol" && sp.params.iter().all(|(k, v)| k == "bits" && *v == Value::Int(32));
+                let kind = Base2Kind::parse(&sp.scramble).ok();
+                if plain_sobol && matches!(kind, Some(Base2Kind::Owen) | Some(Base2Kind::DigitalShift)) {
+                    let g = Generator::new("sobol", sp.dims, "none", None, None, &Params::new())?;
+                    let mut w = vec![0u32; sp.spp * sp.dims];
+                    g.fill(0, Output::U32(&mut w))?;
+                    s.words = Some((w, kind.unwrap()));
+                }
+            }
+            Strategy::Global => unreachable!(),
+        }
+        Ok(s)
+    }
+
+    pub fn spec(&self) -> &SamplerSpec {
+        &self.spec
+    }
+
+    /// The spp x dims samples of pixel (x, y), each in [0, 1).
+    pub fn samples(&self, x: usize, y: usize, out: &mut [f64]) -> Result<()> {
+        let sp = &self.spec;
+        let d = sp.dims;
+        let p = (y * self.width + x) as u64;
+        match sp.strategy {
+            Strategy::Same => out.copy_from_slice(&self.pattern),
+            Strategy::Shift => {
+                let mut shift = [0.0f64; 16];
+                let sh: Vec<f64>;
+                let shift: &[f64] = if d <= 16 {
+                    for (j, s) in shift[..d].iter_mut().enumerate() {
+                        *s = u64_to_unit_f64(hash3(sp.seed, PURPOSE_PIXEL_SHIFT, p * d as u64 + j as u64));
+                    }
+                    &shift[..d]
+                } else {
+                    sh = (0..d).map(|j| u64_to_unit_f64(hash3(sp.seed, PURPOSE_PIXEL_SHIFT, p * d as u64 + j as u64))).collect();
+                    &sh
+                };
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = crate::halton::toroidal_shift(self.pattern[k], shift[k % d]);
+                }
+            }
+            Strategy::Scramble => {
+                let seed = crate::pixel::pixel_seed(sp.seed, p);
+                match &self.words {
+                    Some((w, kind)) => {
+                        let purpose = if *kind == Base2Kind::Owen { crate::scramble::PURPOSE_OWEN } else { crate::scramble::PURPOSE_SHIFT };
+                        let mut keys = [0u32; 16];
+                        for (j, k) in keys.iter_mut().enumerate().take(d.min(16)) {
+                            *k = hash3(seed, purpose, j as u64) as u32;
+                        }
+                        for (idx, (o, &x)) in out.iter_mut().zip(w).enumerate() {
+                            let j = idx % d;
+                            let key = if d <= 16 { keys[j] } else { hash3(seed, purpose, j as u64) as u32 };
+                            let v = if *kind == Base2Kind::Owen { crate::scramble::owen32(x, key) } else { x ^ key };
+                            *o = v as f64 * (1.0 / 4_294_967_296.0);
+                        }
+                    }
+                    None => {
+                        let g = Generator::new(&sp.name, d, &sp.scramble, Some(seed), Some(sp.spp as u64), &sp.params)?;
+                        g.fill(0, Output::F64(out))?;
+                    }
+                }
+            }
+            Strategy::Global => unreachable!(),
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,147 @@
+//! The test images: deterministic functions of the image-plane position (pixel units, x to the
+//! right, y down) and of any further sample dimensions. Versioned, so cached references can tell
+//! when a scene changed.
+
+use crate::error::{Error, Result};
+
+/// A scene evaluated at image-plane position (x, y) in pixels, with `extra` sample dimensions.
+pub trait Scene: Sync {
+    fn name(&self) -> &'static str;
+    /// Bumped whenever the image changes, so cached references are invalidated.
+    fn version(&self) -> u32;
+    /// Sample dimensions beyond the pixel position.
+    fn extra_dims(&self) -> usize {
+        0
+    }
+    fn eval(&self, x: f64, y: f64, extra: &[f64]) -> f64;
+}
+
+/// The circular zone plate I = 1/2 + 1/2 cos(pi r^2 / W), r in pixels from the image centre:
+/// at W = 512 the local frequency r / W reaches Nyquist at the edge midpoints and exceeds it in
+/// the corners (NOTES 3).
+#[derive(Debug, Clone)]
+pub struct ZonePlate {
+    pub width: usize,
+    pub height: usize,
+}
+
+impl ZonePlate {
+    pub fn a(&self) -> f64 {
+        std::f64::consts::PI / self.width as f64
+    }
+    pub fn centre(&self) -> (f64, f64) {
+        (self.width as f64 / 2.0, self.height as f64 / 2.0)
+    }
+}
+
+impl Scene for ZonePlate {
+    fn name(&self) -> &'static str {
+        "zoneplate"
+    }
+    fn version(&self) -> u32 {
+        1
+    }
+    #[inline]
+    fn eval(&self, x: f64, y: f64, _: &[f64]) -> f64 {
+        let (cx, cy) = self.centre();
+        let (dx, dy) = (x - cx, y - cy);
+        0.5 + 0.5 * (self.a() * (dx * dx + dy * dy)).cos()
+    }
+}
+
+/// The paper's unnamed test scene made concrete: a pinhole camera over an infinite checkerboard
+/// plane receding to the horizon, three diffuse spheres, hard shadows from a directional light,
+/// and a sky gradient. Edges and texture at every frequency; values in [0, 1].
+#[derive(Debug, Clone)]
+pub struct Checker {
+    pub width: usize,
+    pub height: usize,
+}
+
+const SPHERES: [([f64; 3], f64, f64); 3] = [([-1.3, 0.7, 4.0], 0.7, 0.75), ([0.5, 0.45, 3.0], 0.45, 0.55), ([1.9, 1.0, 7.0], 1.0, 0.65)];
+const EYE: [f64; 3] = [0.0, 1.2, 0.0];
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn norm(a: [f64; 3]) -> [f64; 3] {
+    let l = dot(a, a).sqrt();
+    [a[0] / l, a[1] / l, a[2] / l]
+}
+
+/// Nearest sphere hit along o + t d (t > eps): (t, index).
+fn hit_sphere(o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
+    let mut best: Option<(f64, usize)> = None;
+    for (k, (c, r, _)) in SPHERES.iter().enumerate() {
+        let oc = [o[0] - c[0], o[1] - c[1], o[2] - c[2]];
+        let b = dot(oc, d);
+        let q = dot(oc, oc) - r * r;
+        let disc = b * b - q;
+        if disc < 0.0 {
+            continue;
+        }
+        let s = disc.sqrt();
+        let t = if -b - s > 1e-9 { -b - s } else { -b + s };
+        if t > 1e-9 && best.is_none_or(|(bt, _)| t < bt) {
+            best = Some((t, k));
+        }
+    }
+    best
+}
+
+impl Checker {
+    fn light() -> [f64; 3] {
+        norm([-0.55, 1.0, -0.45])
+    }
+    fn shadowed(p: [f64; 3]) -> bool {
+        hit_sphere(p, Self::light()).is_some()
+    }
+}
+
+impl Scene for Checker {
+    fn name(&self) -> &'static str {
+        "scene"
+    }
+    fn version(&self) -> u32 {
+        1
+    }
+    fn eval(&self, x: f64, y: f64, _: &[f64]) -> f64 {
+        // pinhole camera looking along +z, tilted down by 0.25 rad, 50 degree vertical field
+        let (w, h) = (self.width as f64, self.height as f64);
+        let t = (25f64).to_radians().tan();
+        let u = (2.0 * x / w - 1.0) * t * w / h;
+        let v = (1.0 - 2.0 * y / h) * t;
+        let (ct, st) = (0.25f64.cos(), 0.25f64.sin());
+        let d = norm([u, v * ct - st, v * st + ct]);
+        let l = Self::light();
+        let plane_t = if d[1] < 0.0 { -EYE[1] / d[1] } else { f64::INFINITY };
+        let sphere = hit_sphere(EYE, d);
+        match sphere {
+            Some((ts, k)) if ts < plane_t => {
+                let (c, _, albedo) = SPHERES[k];
+                let p = [EYE[0] + ts * d[0], EYE[1] + ts * d[1], EYE[2] + ts * d[2]];
+                let n = norm([p[0] - c[0], p[1] - c[1], p[2] - c[2]]);
+                let lit = dot(n, l).max(0.0);
+                let vis = if lit > 0.0 && !Self::shadowed([p[0] + 1e-7 * n[0], p[1] + 1e-7 * n[1], p[2] + 1e-7 * n[2]]) { 1.0 } else { 0.0 };
+                albedo * (0.2 + 0.8 * lit * vis)
+            }
+            _ if plane_t.is_finite() => {
+                let p = [EYE[0] + plane_t * d[0], 0.0, EYE[2] + plane_t * d[2]];
+                let parity = (p[0].floor() as i64 + p[2].floor() as i64).rem_euclid(2);
+                let albedo = if parity == 0 { 0.85 } else { 0.15 };
+                let vis = if Self::shadowed([p[0], 1e-7, p[2]]) { 0.0 } else { 1.0 };
+                albedo * (0.2 + 0.8 * l[1] * vis)
+            }
+            _ => (0.55 + 0.45 * d[1]).clamp(0.0, 1.0),
+        }
+    }
+}
+
+/// A scene by name.
+pub fn scene(name: &str, width: usize, height: usize) -> Result<Box<dyn Scene>> {
+    match name {
+        "zoneplate" => Ok(Box::new(ZonePlate { width, height })),
+        "scene" => Ok(Box::new(Checker { width, height })),
+        _ => Err(Error::unknown(format!("unknown scene '{name}'; allowed: zoneplate, scene"))),
+    }
+}
