@@ -268,6 +268,47 @@ fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers:
     py.allow_threads(move || with_workers(workers, || ldsample::sphere::cap_discrepancy_squared(&flat))).map_err(to_py)?.map_err(to_py)
 }
 
+/// Renders a scene: (image (height, width), render_seconds, sampling_seconds, samples, threads).
+#[pyfunction]
+#[pyo3(signature = (scene, sampler, spp, width, height, strategy="same", scramble="none", seed=0, params=None, workers=None, time_sampling=true))]
+#[allow(clippy::too_many_arguments)]
+fn render<'py>(
+    py: Python<'py>,
+    scene: &str,
+    sampler: &str,
+    spp: usize,
+    width: usize,
+    height: usize,
+    strategy: &str,
+    scramble: &str,
+    seed: u64,
+    params: Option<&Bound<'_, PyDict>>,
+    workers: Option<usize>,
+    time_sampling: bool,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, u64, usize)> {
+    use ldsample::render::sampler::{SamplerSpec, Strategy};
+    let p = to_params(params)?;
+    let st = Strategy::parse(strategy).map_err(to_py)?;
+    let sc = ldsample::render::scene::scene(scene, width, height).map_err(to_py)?;
+    let spec = SamplerSpec { name: sampler.to_string(), scramble: scramble.to_string(), seed, spp, dims: 2 + sc.extra_dims(), strategy: st, params: p };
+    let (img, stats) = py
+        .allow_threads(move || with_workers(workers, || ldsample::render::render(sc.as_ref(), &spec, width, height, time_sampling)))
+        .map_err(to_py)?
+        .map_err(to_py)?;
+    Ok((img.into_pyarray(py).reshape([height, width])?, stats.render_seconds, stats.sampling_seconds, stats.samples, stats.threads))
+}
+
+/// The exact box-filtered zone plate (height, width).
+#[pyfunction]
+fn zoneplate_exact<'py>(py: Python<'py>, width: usize, height: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    if width == 0 || height == 0 || width > ldsample::render::MAX_SIZE || height > ldsample::render::MAX_SIZE {
+        return Err(PyValueError::new_err(format!("image size must be 1..={} on each side; got {width} x {height}", ldsample::render::MAX_SIZE)));
+    }
+    let z = ldsample::render::scene::ZonePlate { width, height };
+    let r = py.allow_threads(|| ldsample::render::exact::zoneplate_reference(&z));
+    Ok(r.into_pyarray(py).reshape([height, width])?)
+}
+
 /// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
 #[pyfunction]
 fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
@@ -325,6 +366,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(t_value, m)?)?;
     m.add_function(wrap_pyfunction!(min_distance, m)?)?;
     m.add_function(wrap_pyfunction!(cap_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(render, m)?)?;
+    m.add_function(wrap_pyfunction!(zoneplate_exact, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

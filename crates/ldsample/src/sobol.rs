@@ -161,7 +161,7 @@ const BLOCK: usize = 512;
 
 /// Scrambles `words` with matching `keys` and stores them; dispatches to an AVX2 build of the
 /// same code where the CPU has it (integer ops and exact conversions: identical results).
-fn scramble_store<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
+pub(crate) fn scramble_store<W: Word, T: FromWord<W>>(kind: Base2Kind, words: &[W], keys: &[W], out: &mut [T]) {
     #[cfg(target_arch = "x86_64")]
     {
         if kind == Base2Kind::Owen

@@ -3,6 +3,7 @@
 //! a `PixelSampler` (or, for the `global` strategy, one sequence over the image plane).
 
 pub mod exact;
+pub mod fastmath;
 pub mod sampler;
 pub mod scene;
 
@@ -63,11 +64,7 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
             let mut row = vec![0.0; w];
             for (x, px) in row.iter_mut().enumerate() {
                 sampler.samples(x, y, &mut buf)?;
-                let mut s = 0.0;
-                for smp in buf.chunks_exact(d) {
-                    s += scene.eval(x as f64 + smp[0], y as f64 + smp[1], &smp[2..]);
-                }
-                *px = s / spp as f64;
+                *px = scene.sum_pixel(x as f64, y as f64, &buf, d) / spp as f64;
             }
             Ok(row)
         })

@@ -123,17 +123,11 @@ impl PixelSampler {
                 let seed = crate::pixel::pixel_seed(sp.seed, p);
                 match &self.words {
                     Some((w, kind)) => {
+                        // the pixel's keys repeated over the rows, then Sobol's own SIMD pass
                         let purpose = if *kind == Base2Kind::Owen { crate::scramble::PURPOSE_OWEN } else { crate::scramble::PURPOSE_SHIFT };
-                        let mut keys = [0u32; 16];
-                        for (j, k) in keys.iter_mut().enumerate().take(d.min(16)) {
-                            *k = hash3(seed, purpose, j as u64) as u32;
-                        }
-                        for (idx, (o, &x)) in out.iter_mut().zip(w).enumerate() {
-                            let j = idx % d;
-                            let key = if d <= 16 { keys[j] } else { hash3(seed, purpose, j as u64) as u32 };
-                            let v = if *kind == Base2Kind::Owen { crate::scramble::owen32(x, key) } else { x ^ key };
-                            *o = v as f64 * (1.0 / 4_294_967_296.0);
-                        }
+                        let dim_keys: Vec<u32> = (0..d).map(|j| hash3(seed, purpose, j as u64) as u32).collect();
+                        let keys: Vec<u32> = (0..w.len()).map(|k| dim_keys[k % d]).collect();
+                        crate::sobol::scramble_store::<u32, f64>(*kind, w, &keys, out);
                     }
                     None => {
                         let g = Generator::new(&sp.name, d, &sp.scramble, Some(seed), Some(sp.spp as u64), &sp.params)?;

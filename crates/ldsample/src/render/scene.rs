@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 
 /// A scene evaluated at image-plane position (x, y) in pixels, with `extra` sample dimensions.
-pub trait Scene: Sync {
+pub trait Scene: Sync + Send {
     fn name(&self) -> &'static str;
     /// Bumped whenever the image changes, so cached references are invalidated.
     fn version(&self) -> u32;
@@ -14,6 +14,11 @@ pub trait Scene: Sync {
         0
     }
     fn eval(&self, x: f64, y: f64, extra: &[f64]) -> f64;
+    /// Sum over the samples of pixel (px, py): rows of `samples` are (u, v, extra...) offsets
+    /// in [0, 1) within the pixel, `d` values each. Scenes may vectorise it.
+    fn sum_pixel(&self, px: f64, py: f64, samples: &[f64], d: usize) -> f64 {
+        samples.chunks_exact(d).map(|s| self.eval(px + s[0], py + s[1], &s[2..])).sum()
+    }
 }
 
 /// The circular zone plate I = 1/2 + 1/2 cos(pi r^2 / W), r in pixels from the image centre:
@@ -45,7 +50,51 @@ impl Scene for ZonePlate {
     fn eval(&self, x: f64, y: f64, _: &[f64]) -> f64 {
         let (cx, cy) = self.centre();
         let (dx, dy) = (x - cx, y - cy);
-        0.5 + 0.5 * (self.a() * (dx * dx + dy * dy)).cos()
+        0.5 + 0.5 * super::fastmath::cos(self.a() * (dx * dx + dy * dy))
+    }
+    fn sum_pixel(&self, px: f64, py: f64, samples: &[f64], d: usize) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if d == 2 && std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { zone_sum_avx2(self, px, py, samples) };
+        }
+        zone_sum(self, px, py, samples, d)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn zone_sum_avx2(z: &ZonePlate, px: f64, py: f64, samples: &[f64]) -> f64 {
+    zone_sum(z, px, py, samples, 2)
+}
+
+/// The zone plate summed over a pixel's samples (same arithmetic on every path: no FMA).
+#[inline(always)]
+fn zone_sum(z: &ZonePlate, px: f64, py: f64, samples: &[f64], d: usize) -> f64 {
+    {
+        let (cx, cy) = z.centre();
+        let (ox, oy, a) = (px - cx, py - cy, z.a());
+        if d == 2 {
+            // lanes of 4 independent partial sums so the loop vectorises
+            let mut acc = [0.0f64; 4];
+            let chunks = samples.chunks_exact(8);
+            let rest = chunks.remainder();
+            for c in chunks {
+                for l in 0..4 {
+                    let (dx, dy) = (ox + c[2 * l], oy + c[2 * l + 1]);
+                    acc[l] += super::fastmath::cos(a * (dx * dx + dy * dy));
+                }
+            }
+            let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+            for r in rest.chunks_exact(2) {
+                let (dx, dy) = (ox + r[0], oy + r[1]);
+                s += super::fastmath::cos(a * (dx * dx + dy * dy));
+            }
+            let n = (samples.len() / 2) as f64;
+            0.5 * n + 0.5 * s
+        } else {
+            samples.chunks_exact(d).map(|s| z.eval(px + s[0], py + s[1], &s[2..])).sum()
+        }
     }
 }
 
@@ -138,7 +187,7 @@ impl Scene for Checker {
 }
 
 /// A scene by name.
-pub fn scene(name: &str, width: usize, height: usize) -> Result<Box<dyn Scene>> {
+pub fn scene(name: &str, width: usize, height: usize) -> Result<Box<dyn Scene + Send>> {
     match name {
         "zoneplate" => Ok(Box::new(ZonePlate { width, height })),
         "scene" => Ok(Box::new(Checker { width, height })),
