@@ -107,3 +107,19 @@ def test_discrepancy_and_spectrum_commands(tmp_path):
     bad.write_text("0.5 0.5\n0.2 nan\n")
     r = run("discrepancy", str(bad), ok=False)
     assert r.returncode == 2 and "finite" in r.stderr
+
+
+def test_render_command(tmp_path):
+    import json
+
+    png = tmp_path / "zp.png"
+    js = tmp_path / "m.json"
+    run("render", "zoneplate", "--sampler", "sobol", "--scramble", "owen", "--strategy", "scramble", "--spp", "16",
+        "--size", "64", "-o", str(png), "--json", str(js))
+    m = json.loads(js.read_text())
+    assert png.exists() and (tmp_path / "zp_error.png").exists()
+    for k in ("rmse", "rmse_255", "render_seconds", "sampling_seconds", "ns_per_sample", "threads"):
+        assert k in m
+    assert m["rmse_255"] == pytest.approx(255 * m["rmse"])
+    bad = run("render", "zoneplate", "--sampler", "jittered", "--spp", "10", "-o", str(png), ok=False)
+    assert bad.returncode == 2 and "nearest valid sizes" in bad.stderr

@@ -5,7 +5,7 @@ import importlib
 
 import pytest
 
-MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy", "ldsample.metrics", "ldsample.search", "ldsample.stats"]
+MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy", "ldsample.metrics", "ldsample.search", "ldsample.stats", "ldsample.rendering"]
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -11,6 +11,7 @@ from ._api import catalogue, generator_names, points
 from ._core import __version__
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
 from .metrics import discrepancy
+from .rendering import convergence, reference, render, rmse
 from .search import search_gfsr, search_lattice
 from .stats import cap_discrepancy, min_distance, periodogram, pixel_discrepancy, radial_spectrum, t_value
 
@@ -23,6 +24,7 @@ __all__ = [
     "__version__",
     "cap_discrepancy",
     "catalogue",
+    "convergence",
     "discrepancy",
     "generator_names",
     "min_distance",
@@ -30,6 +32,9 @@ __all__ = [
     "pixel_discrepancy",
     "points",
     "radial_spectrum",
+    "reference",
+    "render",
+    "rmse",
     "search_gfsr",
     "search_lattice",
     "t_value",

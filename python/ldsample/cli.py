@@ -175,6 +175,28 @@ def cmd_spectrum(a: argparse.Namespace) -> None:
     print(plot_spectrum(p, radial_spectrum(p), a.output, title=title))
 
 
+def cmd_render(a: argparse.Namespace) -> None:
+    import json
+
+    from .plot import save_error_image, save_image
+    from .rendering import reference, render, rmse
+
+    if not a.output.lower().endswith(".png"):
+        raise UserError(f"-o must name a .png file; got '{a.output}'")
+    img, stats = render(a.scene, a.sampler, a.spp, size=a.size, strategy=a.strategy, scramble=a.scramble,
+                        seed=a.seed, **_parse_params(a.param))
+    ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp)
+    out = Path(a.output)
+    save_image(img, out)
+    err_png = save_error_image(img - ref, out.with_name(out.stem + "_error.png"))
+    stats.update({"reference": a.reference, "rmse": rmse(img, ref), "rmse_255": rmse(img, ref, scale=255.0),
+                  "image": str(out), "error_image": str(err_png)})
+    if a.json:
+        Path(a.json).write_text(json.dumps(stats, indent=2))
+    print(f"{out}: rmse {stats['rmse']:.6g} ({stats['rmse_255']:.4g} on 0-255), render {stats['render_seconds']:.3f} s, "
+          f"{stats['threads']} threads")
+
+
 def cmd_reproduce(a: argparse.Namespace) -> None:
     from . import reproduce
 
@@ -267,6 +289,22 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--size", type=_pos_int, default=128, help="frequencies per axis (even, default 128)")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_spectrum)
+
+    s = sub.add_parser("render", help="render the zone plate or the test scene and measure its error")
+    s.add_argument("scene", choices=["zoneplate", "scene"])
+    s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
+    s.add_argument("--scramble", default="none")
+    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global"])
+    s.add_argument("--spp", type=_pos_int, required=True)
+    s.add_argument("--size", type=_pos_int, default=512)
+    s.add_argument("--seed", type=_nonneg_int, default=0)
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
+    s.add_argument("--reference", default="exact", choices=["exact", "jittered-256"],
+                   help="exact (zone plate) / converged (scene), or the paper's jittered 256 spp")
+    s.add_argument("--reference-spp", type=_pos_int, default=4096, help="scene: spp of each converged reference render")
+    s.add_argument("-o", "--output", required=True, help="PNG file (the error map goes beside it)")
+    s.add_argument("--json", default=None, help="write the metrics here")
+    s.set_defaults(func=cmd_render)
 
     s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)")
     g = s.add_mutually_exclusive_group()

@@ -88,3 +88,47 @@ def plot_spectrum(p: np.ndarray, radial: dict, out: str | Path, title: str = "")
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def save_image(img: np.ndarray, out: str | Path) -> Path:
+    """A [0, 1] grayscale image as an 8-bit PNG, pixel for pixel."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    plt.imsave(out, np.clip(img, 0.0, 1.0), cmap="gray", vmin=0.0, vmax=1.0)
+    return out
+
+
+def save_error_image(err: np.ndarray, out: str | Path, limit: float | None = None) -> Path:
+    """A signed difference image (render - reference) as a blue-white-red heat map PNG."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    lim = float(limit) if limit else float(np.abs(err).max() or 1.0)
+    plt.imsave(out, err, cmap="RdBu_r", vmin=-lim, vmax=lim)
+    return out
+
+
+def plot_convergence(results: list[dict], out: str | Path, title: str = "") -> Path:
+    """Log-log RMSE against spp with 95% intervals and fitted slopes, one line per result."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for r in results:
+        spp = [row["spp"] for row in r["rows"]]
+        m = np.array([row["rmse"] for row in r["rows"]])
+        ci = np.array([row["ci95"] for row in r["rows"]])
+        label = f"{r['sampler']} ({r['scramble']}, {r['strategy']}): slope {r['slope']:.2f}"
+        ax.errorbar(spp, m, yerr=ci, marker="o", ms=3, capsize=2, lw=1, label=label)
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel("samples per pixel")
+    ax.set_ylabel("RMSE")
+    if title:
+        ax.set_title(title)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

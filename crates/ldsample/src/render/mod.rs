@@ -168,6 +168,24 @@ mod tests {
     }
 
     #[test]
+    fn same_reuses_one_pattern_and_shift_moves_it_per_pixel() {
+        let same = PixelSampler::new(spec("sobol", "none", Strategy::Same, 16), 8).unwrap();
+        let shift = PixelSampler::new(spec("sobol", "none", Strategy::Shift, 16), 8).unwrap();
+        let (mut a, mut b, mut c, mut e) = (vec![0.0; 32], vec![0.0; 32], vec![0.0; 32], vec![0.0; 32]);
+        same.samples(0, 0, &mut a).unwrap();
+        same.samples(7, 5, &mut b).unwrap();
+        assert_eq!(a, b);
+        shift.samples(0, 0, &mut c).unwrap();
+        shift.samples(7, 5, &mut e).unwrap();
+        assert_ne!(c, e);
+        // a shift is the same pattern moved modulo 1 in each dimension
+        for (k, (&x, &p)) in e.iter().zip(&a).enumerate() {
+            let s0 = (e[k % 2] - a[k % 2]).rem_euclid(1.0);
+            assert!(((x - p).rem_euclid(1.0) - s0).abs() < 1e-12 || ((x - p).rem_euclid(1.0) - s0).abs() > 1.0 - 1e-12);
+        }
+    }
+
+    #[test]
     fn renders_are_thread_count_independent_and_converge() {
         let z = scene::ZonePlate { width: 64, height: 64 };
         let exact = exact::zoneplate_reference(&z);

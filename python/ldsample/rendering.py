@@ -1,0 +1,186 @@
+"""Image-synthesis experiments: render the zone plate or the test scene with any generator
+and pixel-sampler strategy, compare against an exact or converged reference, time it.
+
+>>> import ldsample
+>>> img, stats = ldsample.render("zoneplate", "sobol", 16, size=64, strategy="scramble", scramble="owen", seed=1)
+>>> img.shape, stats["spp"]
+((64, 64), 16)
+>>> ldsample.rmse(img, ldsample.reference("zoneplate", 64)) < 0.02
+True
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from . import __version__, _core
+from ._api import check_int, check_seed, check_workers
+
+SCENES = ("zoneplate", "scene")
+STRATEGIES = ("same", "shift", "scramble", "global")
+SCENE_VERSION = {"zoneplate": 1, "scene": 1}
+
+
+def _check_scene(scene: str) -> str:
+    if scene not in SCENES:
+        raise ValueError(f"unknown scene '{scene}'; allowed: {', '.join(SCENES)}")
+    return scene
+
+
+def render(
+    scene: str,
+    sampler: str,
+    spp: int,
+    *,
+    size: int | tuple[int, int] = 512,
+    strategy: str = "same",
+    scramble: str = "none",
+    seed: int = 0,
+    workers: int | None = None,
+    time_sampling: bool = True,
+    **params: Any,
+) -> tuple[np.ndarray, dict[str, Any]]:
+    """Renders `scene` ("zoneplate" or "scene") at `size` (an int or (width, height)) with
+    `spp` samples per pixel from generator `sampler`, spread over the pixels by `strategy`:
+    ``same`` (one pattern in every pixel), ``shift`` (per-pixel Cranley-Patterson shift),
+    ``scramble`` (per-pixel seed for the randomization `scramble`), or ``global`` (one sequence
+    over the image plane). Returns the image (height, width) in [0, 1] and timing stats."""
+    _check_scene(scene)
+    if strategy not in STRATEGIES:
+        raise ValueError(f"unknown strategy '{strategy}'; allowed: {', '.join(STRATEGIES)}")
+    w, h = (size, size) if isinstance(size, int) else size
+    w, h = check_int(w, "width", 1), check_int(h, "height", 1)
+    spp = check_int(spp, "spp", 1)
+    seed = check_seed(seed) or 0
+    img, rs, ss, n, th = _core.render(scene, sampler, spp, w, h, strategy, scramble, seed, params, check_workers(workers), time_sampling)
+    stats = {
+        "scene": scene, "sampler": sampler, "spp": spp, "width": w, "height": h, "strategy": strategy,
+        "scramble": scramble, "seed": seed, "render_seconds": rs,
+        "sampling_seconds": ss if time_sampling and not math.isnan(ss) else None,
+        "samples": n, "threads": th,
+        "ns_per_sample": (ss / n * 1e9) if time_sampling and not math.isnan(ss) else None,
+    }
+    return img, stats
+
+
+def rmse(image: Any, reference: Any, *, scale: float = 1.0) -> float:
+    """Root-mean-square error between an image and its reference (`scale=255` for 8-bit units)."""
+    a, b = np.asarray(image, dtype=np.float64), np.asarray(reference, dtype=np.float64)
+    if a.shape != b.shape or a.size == 0:
+        raise ValueError(f"rmse needs two images of the same shape; got {a.shape} and {b.shape}")
+    if not (np.isfinite(a).all() and np.isfinite(b).all()):
+        raise ValueError("rmse: images must be finite")
+    return float(np.sqrt(np.mean((a - b) ** 2))) * scale
+
+
+def cache_dir() -> Path:
+    """Where converged references are cached: $LDSAMPLE_CACHE or ~/.cache/ldsample."""
+    return Path(os.environ.get("LDSAMPLE_CACHE", Path.home() / ".cache" / "ldsample"))
+
+
+def reference(
+    scene: str,
+    size: int | tuple[int, int] = 512,
+    *,
+    kind: str = "exact",
+    spp: int = 4096,
+    realizations: int = 4,
+    workers: int | None = None,
+    cache: bool = True,
+    detail: bool = False,
+) -> np.ndarray | tuple[np.ndarray, dict[str, Any]]:
+    """The reference image of a scene.
+
+    ``kind="exact"``: the zone plate's exact box-filtered pixel means (Fresnel integrals); for
+    ``scene`` a converged render: `realizations` independent Owen-scrambled Sobol renders of
+    `spp` samples per pixel averaged, with the per-pixel standard error in the detail; cached on
+    disk by scene version, size and parameters. ``kind="jittered-256"``: the paper's protocol,
+    one jittered render at 256 samples per pixel (seed 0)."""
+    _check_scene(scene)
+    w, h = (size, size) if isinstance(size, int) else size
+    info: dict[str, Any] = {"scene": scene, "kind": kind, "width": w, "height": h}
+    if kind == "jittered-256":
+        img, _ = render(scene, "jittered", 256, size=(w, h), strategy="scramble", seed=0, workers=workers, time_sampling=False)
+        return (img, info) if detail else img
+    if kind != "exact":
+        raise ValueError(f"unknown reference kind '{kind}'; allowed: exact, jittered-256")
+    if scene == "zoneplate":
+        img = _core.zoneplate_exact(w, h)
+        info["method"] = "Fresnel integrals by 48-point Gauss-Legendre per pixel edge"
+        return (img, info) if detail else img
+    spp = check_int(spp, "spp", 1)
+    k = check_int(realizations, "realizations", 2)
+    key = f"{scene}-v{SCENE_VERSION[scene]}-{w}x{h}-sobol-owen-{spp}spp-{k}x-ldsample{__version__}"
+    path = cache_dir() / f"{hashlib.sha1(key.encode()).hexdigest()[:16]}-{scene}-{w}x{h}.npz"
+    if cache and path.exists():
+        try:
+            z = np.load(path)
+            if str(z["key"]) == key:
+                info.update(json.loads(str(z["info"])))
+                return (z["mean"], info) if detail else z["mean"]
+        except (OSError, ValueError, KeyError):
+            pass  # a corrupt cache entry is recomputed
+    imgs = [render(scene, "sobol", spp, size=(w, h), strategy="scramble", scramble="owen", seed=1000 + r,
+                   workers=workers, time_sampling=False)[0] for r in range(k)]
+    stack = np.stack(imgs)
+    mean = stack.mean(0)
+    se = stack.std(0, ddof=1) / math.sqrt(k)
+    info.update({"method": f"mean of {k} Owen-scrambled Sobol renders at {spp} spp", "spp": spp, "realizations": k,
+                 "standard_error_mean": float(se.mean()), "standard_error_max": float(se.max()),
+                 "standard_error_rms": float(np.sqrt((se**2).mean()))})
+    if cache:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(".tmp.npz")
+            np.savez_compressed(tmp, mean=mean, key=key, info=json.dumps(info))
+            tmp.replace(path)
+        except OSError:
+            pass
+    return (mean, info) if detail else mean
+
+
+def convergence(
+    scene: str,
+    sampler: str,
+    spps: list[int],
+    *,
+    size: int = 64,
+    strategy: str = "scramble",
+    scramble: str = "owen",
+    realizations: int = 8,
+    ref: np.ndarray | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    **params: Any,
+) -> dict[str, Any]:
+    """RMSE against the reference for each spp over `realizations` independent seeds: mean,
+    95% interval (t-based on the per-seed RMSEs) and the fitted log-log slope."""
+    ref = reference(scene, size) if ref is None else ref
+    k = check_int(realizations, "realizations", 1)
+    rows = []
+    total, done = len(spps) * k, 0
+    for spp in spps:
+        errs = []
+        for r in range(k):
+            img, _ = render(scene, sampler, spp, size=size, strategy=strategy, scramble=scramble, seed=r, workers=workers,
+                            time_sampling=False, **params)
+            errs.append(rmse(img, ref))
+            done += 1
+            if progress:
+                progress(done, total)
+        e = np.array(errs)
+        half = 1.96 * e.std(ddof=1) / math.sqrt(k) if k > 1 else 0.0
+        rows.append({"spp": spp, "rmse": float(e.mean()), "ci95": float(half), "rmse_all": e.tolist()})
+    x = np.log([r["spp"] for r in rows])
+    y = np.log([r["rmse"] for r in rows])
+    slope = float(np.polyfit(x, y, 1)[0]) if len(rows) > 1 else float("nan")
+    return {"scene": scene, "sampler": sampler, "strategy": strategy, "scramble": scramble, "size": size,
+            "realizations": k, "rows": rows, "slope": slope}
