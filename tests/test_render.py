@@ -44,6 +44,7 @@ def test_rmse_of_a_known_perturbation():
 @pytest.mark.parametrize("sampler,strategy,scramble", [
     ("sobol", "scramble", "owen"), ("sobol", "shift", "none"), ("halton", "scramble", "digit-permutation"),
     ("jittered", "scramble", "none"), ("random", "same", "none"), ("sobol", "global", "none"), ("lattice", "shift", "none"),
+    ("gfsr", "stream", "none"), ("ansi-rand", "stream", "none"),
 ])
 def test_every_strategy_is_deterministic_and_thread_independent(sampler, strategy, scramble):
     kw = dict(size=32, strategy=strategy, scramble=scramble, seed=4, time_sampling=False)
@@ -78,7 +79,7 @@ def test_scene_reference_is_cached(tmp_path, monkeypatch):
     (dict(scene="teapot", sampler="sobol", spp=4), "zoneplate, scene"),
     (dict(scene="zoneplate", sampler="sobol", spp=4, size=0), ">= 1"),
     (dict(scene="zoneplate", sampler="sobol", spp=4, size=100000), "1..=8192"),
-    (dict(scene="zoneplate", sampler="sobol", spp=4, strategy="tiles"), "same, shift, scramble, global"),
+    (dict(scene="zoneplate", sampler="sobol", spp=4, strategy="tiles"), "same, shift, scramble, global, stream"),
     (dict(scene="zoneplate", sampler="random", spp=2, size=64, strategy="global"), "received no sample"),
 ])
 def test_bad_render_input(kwargs, needle):

@@ -294,7 +294,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("scene", choices=["zoneplate", "scene"])
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global"])
+    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global", "stream"])
     s.add_argument("--spp", type=_pos_int, required=True)
     s.add_argument("--size", type=_pos_int, default=512)
     s.add_argument("--seed", type=_nonneg_int, default=0)

@@ -25,7 +25,7 @@ from . import __version__, _core
 from ._api import check_int, check_seed, check_workers
 
 SCENES = ("zoneplate", "scene")
-STRATEGIES = ("same", "shift", "scramble", "global")
+STRATEGIES = ("same", "shift", "scramble", "global", "stream")
 SCENE_VERSION = {"zoneplate": 1, "scene": 1}
 
 
@@ -51,8 +51,9 @@ def render(
     """Renders `scene` ("zoneplate" or "scene") at `size` (an int or (width, height)) with
     `spp` samples per pixel from generator `sampler`, spread over the pixels by `strategy`:
     ``same`` (one pattern in every pixel), ``shift`` (per-pixel Cranley-Patterson shift),
-    ``scramble`` (per-pixel seed for the randomization `scramble`), or ``global`` (one sequence
-    over the image plane). Returns the image (height, width) in [0, 1] and timing stats."""
+    ``scramble`` (per-pixel seed for the randomization `scramble`), ``global`` (one sequence
+    over the image plane) or ``stream`` (pixel p takes rows p*spp.. of one sequence, as a
+    pseudo-random generator is used). Returns the image (height, width) in [0, 1] and timing stats."""
     _check_scene(scene)
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy '{strategy}'; allowed: {', '.join(STRATEGIES)}")

@@ -54,7 +54,7 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
         stats.sampling_seconds = f64::NAN;
         return Ok((img, stats));
     }
-    let sampler = PixelSampler::new(spec.clone(), w)?;
+    let sampler = PixelSampler::with_pixels(spec.clone(), w, w * h)?;
     let (spp, d) = (spec.spp, spec.dims);
     let t0 = std::time::Instant::now();
     let rows: Vec<Result<Vec<f64>>> = (0..h)
@@ -189,7 +189,7 @@ mod tests {
     fn renders_are_thread_count_independent_and_converge() {
         let z = scene::ZonePlate { width: 64, height: 64 };
         let exact = exact::zoneplate_reference(&z);
-        for (name, scr, st) in [("sobol", "owen", Strategy::Scramble), ("halton", "digit-permutation", Strategy::Scramble), ("sobol", "none", Strategy::Shift), ("sobol", "none", Strategy::Same), ("sobol", "none", Strategy::Global)] {
+        for (name, scr, st) in [("sobol", "owen", Strategy::Scramble), ("halton", "digit-permutation", Strategy::Scramble), ("sobol", "none", Strategy::Shift), ("sobol", "none", Strategy::Same), ("sobol", "none", Strategy::Global), ("gfsr", "none", Strategy::Stream)] {
             let sp = spec(name, scr, st, 64);
             let a = crate::parallel::with_workers(Some(1), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
             let b = crate::parallel::with_workers(Some(2), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;

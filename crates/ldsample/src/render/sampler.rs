@@ -6,7 +6,9 @@
 //! - `scramble`: a per-pixel seed for the generator's randomization (Owen, digit permutation...);
 //!   base-2 Sobol takes a fast path that scrambles one shared pattern with the pixel's keys,
 //!   bit-identical to building the generator with that seed;
-//! - `global`: one sequence over the whole image plane (handled by the renderer).
+//! - `global`: one sequence over the whole image plane (handled by the renderer);
+//! - `stream`: pixel p takes rows p spp .. (p + 1) spp of one sequence (how a pseudo-random
+//!   generator such as the paper's rand() is naturally used).
 
 use crate::error::{Error, Result};
 use crate::generator::{Generator, Output, Params, Value};
@@ -21,16 +23,18 @@ pub enum Strategy {
     Shift,
     Scramble,
     Global,
+    Stream,
 }
 
 impl Strategy {
-    pub const NAMES: [&'static str; 4] = ["same", "shift", "scramble", "global"];
+    pub const NAMES: [&'static str; 5] = ["same", "shift", "scramble", "global", "stream"];
     pub fn parse(s: &str) -> Result<Self> {
         Ok(match s {
             "same" => Strategy::Same,
             "shift" => Strategy::Shift,
             "scramble" => Strategy::Scramble,
             "global" => Strategy::Global,
+            "stream" => Strategy::Stream,
             _ => return Err(Error::unknown(format!("unknown pixel-sampler strategy '{s}'; allowed: {}", Self::NAMES.join(", ")))),
         })
     }
@@ -55,10 +59,17 @@ pub struct PixelSampler {
     pattern: Vec<f64>,
     /// scramble fast path: unscrambled Sobol words and the randomization
     words: Option<(Vec<u32>, Base2Kind)>,
+    /// stream: the one generator all pixels draw consecutive blocks from
+    stream: Option<Generator>,
 }
 
 impl PixelSampler {
     pub fn new(spec: SamplerSpec, width: usize) -> Result<Self> {
+        Self::with_pixels(spec, width, 1)
+    }
+
+    /// `pixels`: how many pixels will draw (the stream strategy needs pixels * spp rows).
+    pub fn with_pixels(spec: SamplerSpec, width: usize, pixels: usize) -> Result<Self> {
         if spec.spp == 0 {
             return Err(Error::invalid("spp must be >= 1"));
         }
@@ -66,7 +77,7 @@ impl PixelSampler {
             return Err(Error::invalid("the global strategy is one sequence over the image; the renderer handles it"));
         }
         let n = spec.spp as u64;
-        let mut s = PixelSampler { spec, width, pattern: Vec::new(), words: None };
+        let mut s = PixelSampler { spec, width, pattern: Vec::new(), words: None, stream: None };
         let sp = &s.spec;
         match sp.strategy {
             Strategy::Same | Strategy::Shift => {
@@ -86,6 +97,18 @@ impl PixelSampler {
                     g.fill(0, Output::U32(&mut w))?;
                     s.words = Some((w, kind.unwrap()));
                 }
+            }
+            Strategy::Stream => {
+                let rows = n as u128 * pixels.max(1) as u128;
+                let g = Generator::new(&sp.name, sp.dims, &sp.scramble, Some(sp.seed), Some(rows.min(u64::MAX as u128) as u64), &sp.params)?;
+                if g.capacity() < rows {
+                    return Err(Error::too_large(format!(
+                        "{}: the stream strategy needs {rows} rows but the generator has {}; use same, shift or scramble",
+                        sp.name,
+                        g.capacity()
+                    )));
+                }
+                s.stream = Some(g);
             }
             Strategy::Global => unreachable!(),
         }
@@ -135,6 +158,7 @@ impl PixelSampler {
                     }
                 }
             }
+            Strategy::Stream => self.stream.as_ref().expect("built with the stream strategy").fill(p * sp.spp as u64, Output::F64(out))?,
             Strategy::Global => unreachable!(),
         }
         Ok(())
