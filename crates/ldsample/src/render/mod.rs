@@ -62,6 +62,14 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
         .map(|y| {
             let mut buf = vec![0.0; spp * d];
             let mut row = vec![0.0; w];
+            if spec.strategy == Strategy::Stream {
+                let mut all = vec![0.0; w * spp * d];
+                sampler.stream_row(y, &mut all)?;
+                for (x, px) in row.iter_mut().enumerate() {
+                    *px = scene.sum_pixel(x as f64, y as f64, &all[x * spp * d..(x + 1) * spp * d], d) / spp as f64;
+                }
+                return Ok(row);
+            }
             for (x, px) in row.iter_mut().enumerate() {
                 sampler.samples(x, y, &mut buf)?;
                 *px = scene.sum_pixel(x as f64, y as f64, &buf, d) / spp as f64;
@@ -81,6 +89,13 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
             .map(|y| {
                 let mut buf = vec![0.0; spp * d];
                 let mut acc = 0.0;
+                if spec.strategy == Strategy::Stream {
+                    let mut all = vec![0.0; w * spp * d];
+                    if sampler.stream_row(y, &mut all).is_ok() {
+                        acc += all[0];
+                    }
+                    return acc;
+                }
                 for x in 0..w {
                     if sampler.samples(x, y, &mut buf).is_ok() {
                         acc += buf[0];

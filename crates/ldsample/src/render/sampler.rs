@@ -119,6 +119,18 @@ impl PixelSampler {
         &self.spec
     }
 
+    /// Stream strategy: the samples of every pixel of row y at once (one seek per row rather
+    /// than per pixel), width x spp x dims values.
+    pub fn stream_row(&self, y: usize, out: &mut [f64]) -> Result<bool> {
+        match (&self.stream, self.spec.strategy) {
+            (Some(g), Strategy::Stream) => {
+                g.fill((y * self.width) as u64 * self.spec.spp as u64, Output::F64(out))?;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+
     /// The spp x dims samples of pixel (x, y), each in [0, 1).
     pub fn samples(&self, x: usize, y: usize, out: &mut [f64]) -> Result<()> {
         let sp = &self.spec;
