@@ -2,7 +2,8 @@
 
 Each section is a pure function of its parameters that writes into the output folder and
 returns a short summary; the report collects them. Sections land as their issues do:
-today the point-set figures (the paper's Figs. 1-5) and the per-pixel discrepancy (Table 3).
+today the point-set figures (the paper's Figs. 1-5), the per-pixel discrepancy (Table 3), the
+render times and RMS errors (Tables 1, 2, 4, 5) and convergence plots.
 """
 
 from __future__ import annotations
@@ -42,13 +43,49 @@ class Preset:
     figure_sizes: tuple[int, ...]
     pixels: int  # the per-pixel discrepancy image is pixels x pixels
     spp: tuple[int, ...]
+    image: int  # rendered images are image x image (the paper: 512)
+    ref_spp: int  # converged scene reference: spp per render
+    ref_k: int  # ... and independent renders averaged
+    conv_max: int  # convergence up to this spp
+    conv_k: int  # randomizations per convergence point
 
 
 PRESETS = {
-    "tiny": Preset("tiny", (16,), 4, (16, 64)),
-    "quick": Preset("quick", (16, 64), 32, (16, 64, 256)),
-    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256)),
+    "tiny": Preset("tiny", (16,), 4, (16, 64), 16, 64, 2, 16, 2),
+    "quick": Preset("quick", (16, 64), 32, (16, 64, 256), 256, 1024, 4, 256, 4),
+    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256), 512, 4096, 4, 4096, 16),
 }
+
+# SEED.md Tables 1, 2 (CPU seconds on the HP9000/770) and 4, 5 (RMS error; Table 5 reads as
+# the 0-255 scale, Table 4 as 0-1), for 16 / 64 / 256 samples per pixel.
+PAPER_TIMES = {
+    "scene": {"Sobol": (29.60, 117.77, 470.07), "GFSR": (84.12, 348.82, 1445.78), "Good Lattice Points": (34.92, 138.88, 555.27),
+              "Hammersley": (48.82, 193.94, 773.92), "rand() (HP-UX)": (43.56, 173.43, 693.82), "Jittered": (82.67, 327.87, 1308.39)},
+    "zoneplate": {"Sobol": (7.95, 31.08, 123.49), "GFSR": (62.45, 258.95, 1080.48), "Good Lattice Points": (13.41, 52.91, 210.78),
+                  "Hammersley": (33.95, 220.47, 1223.81), "rand() (HP-UX)": (22.05, 101.43, 349.52), "Jittered": (27.25, 107.89, 428.11)},
+}
+PAPER_RMSE = {
+    "scene": {"Sobol": (0.045855, 0.020917, 0.008507), "GFSR": (0.037369, 0.012186, 0.005494),
+              "Good Lattice Points": (0.051985, 0.023824, 0.013595), "Hammersley": (0.046697, 0.019056, 0.008477),
+              "rand() (HP-UX)": (0.067935, 0.034250, 0.017520), "Jittered": (0.036483, 0.013496, 0.0)},
+    "zoneplate": {"Sobol": (2.687021, 0.814257, 0.521840), "GFSR": (2.778503, 0.543694, 0.317586),
+                  "Good Lattice Points": (3.417050, 0.666778, 0.355223), "Hammersley": (6.493344, 2.045505, 0.697995),
+                  "rand() (HP-UX)": (12.397014, 6.184352, 3.117691), "Jittered": (4.009379, 1.069483, 0.0)},
+}
+
+# The paper's generators as we read its protocol (one pattern per pixel for the deterministic
+# sets, rand() as a stream, jittered with fresh random numbers per pixel), then modern rows.
+RENDER_ROWS = [
+    ("Sobol", "sobol", "same", "none"),
+    ("GFSR", "gfsr-set", "same", "none"),
+    ("Good Lattice Points", "lattice", "same", "none"),
+    ("Hammersley", "hammersley", "same", "none"),
+    ("rand() (HP-UX)", "ansi-rand", "stream", "none"),
+    ("Jittered", "jittered", "scramble", "none"),
+    ("GFSR M521 stream", "gfsr", "stream", "none"),
+    ("Sobol, Owen-scrambled per pixel", "sobol", "scramble", "owen"),
+    ("Halton, shifted per pixel", "halton", "shift", "none"),
+]
 
 # Table 3 of the paper (SEED.md): per-pixel discrepancy over 256 x 256 pixels. The paper does
 # not say which discrepancy; its values sit below our L2-star and far below our D*, so both
@@ -141,9 +178,97 @@ def section_figures(out: Path, preset: Preset, seed: int) -> dict:
     }
 
 
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    import csv
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def section_render(out: Path, preset: Preset, seed: int) -> dict:
+    """Tables 1, 2, 4, 5: render time and RMS error of every generator on both images, against
+    the exact (zone plate) or converged (scene) reference and against the paper's jittered-256."""
+    from .plot import save_error_image, save_image
+    from .rendering import reference, render, rmse
+
+    size = preset.image
+    result: dict = {"size": size, "tables": {}}
+    for scene in ("scene", "zoneplate"):
+        ref, info = reference(scene, size, spp=preset.ref_spp, realizations=preset.ref_k, detail=True)
+        jit = reference(scene, size, kind="jittered-256")
+        scale = 255.0 if scene == "zoneplate" else 1.0
+        rows = []
+        for label, name, strategy, scr in RENDER_ROWS:
+            for spp in preset.spp:
+                if name == "jittered" and round(spp**0.5) ** 2 != spp:
+                    continue
+                img, st = render(scene, name, spp, size=size, strategy=strategy, scramble=scr, seed=seed)
+                if spp == preset.spp[0]:
+                    slug = name + ("-" + scr if scr != "none" else "") + "-" + strategy
+                    save_image(img, out / "images" / f"{scene}_{slug}_{spp}spp.png")
+                    save_error_image(img - ref, out / "images" / f"{scene}_{slug}_{spp}spp_error.png", limit=0.25)
+                k = (16, 64, 256).index(spp) if spp in (16, 64, 256) else None
+                rows.append({
+                    "pattern": label, "generator": name, "strategy": strategy, "scramble": scr, "spp": spp,
+                    "render_seconds": st["render_seconds"], "sampling_ns_per_sample": st["ns_per_sample"],
+                    "rmse": rmse(img, ref, scale=scale), "rmse_vs_jittered256": rmse(img, jit, scale=scale),
+                    "paper_seconds": PAPER_TIMES[scene].get(label, (None,) * 3)[k] if k is not None else None,
+                    "paper_rmse": PAPER_RMSE[scene].get(label, (None,) * 3)[k] if k is not None else None,
+                })
+        # each time relative to Sobol at the same spp, so that the two machines compare
+        for r in rows:
+            sob = next(x for x in rows if x["pattern"] == "Sobol" and x["spp"] == r["spp"])
+            r["time_vs_sobol"] = r["render_seconds"] / sob["render_seconds"]
+            r["paper_time_vs_sobol"] = (r["paper_seconds"] / sob["paper_seconds"]) if r["paper_seconds"] else None
+        name = {"scene": ("table1_scene_times_table4_scene_rmse", "Tables 1 and 4"),
+                "zoneplate": ("table2_zoneplate_times_table5_zoneplate_rmse", "Tables 2 and 5")}[scene]
+        _write_csv(out / "data" / f"{name[0]}.csv", rows)
+        tau = {}
+        for spp in preset.spp:
+            both = [r for r in rows if r["spp"] == spp and r["paper_rmse"] is not None and r["paper_rmse"] > 0]
+            if len(both) >= 3:
+                tau[spp] = {"rmse": kendall_tau([r["paper_rmse"] for r in both], [r["rmse"] for r in both]),
+                            "rmse_vs_jittered256": kendall_tau([r["paper_rmse"] for r in both], [r["rmse_vs_jittered256"] for r in both])}
+        result["tables"][scene] = {"csv": f"data/{name[0]}.csv", "paper": name[1], "reference": info, "rows": rows,
+                                   "kendall_tau_vs_paper": tau}
+    return result
+
+
+def section_convergence(out: Path, preset: Preset, seed: int) -> dict:
+    """RMSE against spp (1 .. conv_max) over independent randomizations, with 95% intervals and
+    fitted slopes, for both images."""
+    from .plot import plot_convergence
+    from .rendering import convergence, reference
+
+    size = max(16, preset.image // 2)
+    spps = [1 << k for k in range(0, preset.conv_max.bit_length())]
+    squares = [s for s in spps if round(s**0.5) ** 2 == s]
+    runs = [("sobol", "scramble", "owen", spps), ("random", "stream", "none", spps), ("jittered", "scramble", "none", squares),
+            ("halton", "shift", "none", spps), ("lattice-sequence", "shift", "none", spps)]
+    result: dict = {"size": size, "figures": {}, "slopes": {}}
+    for scene in ("zoneplate", "scene"):
+        ref = reference(scene, size, spp=preset.ref_spp, realizations=preset.ref_k)
+        res = []
+        for name, strategy, scr, sp in runs:
+            r = convergence(scene, name, sp, size=size, strategy=strategy, scramble=scr, realizations=preset.conv_k, ref=ref)
+            res.append(r)
+            result["slopes"][f"{scene}/{name}"] = r["slope"]
+        png = plot_convergence(res, out / "figures" / f"convergence_{scene}.png", title=f"{scene} {size}^2: RMSE vs spp")
+        result["figures"][scene] = str(png.relative_to(out))
+        _write_csv(out / "data" / f"convergence_{scene}.csv",
+                   [{"generator": r["sampler"], "strategy": r["strategy"], "scramble": r["scramble"], "spp": row["spp"],
+                     "rmse": row["rmse"], "ci95": row["ci95"]} for r in res for row in r["rows"]])
+    return result
+
+
 SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {
     "figures": section_figures,
     "discrepancy": section_discrepancy,
+    "render": section_render,
+    "convergence": section_convergence,
 }
 
 
