@@ -91,3 +91,17 @@ def test_convergence_slope():
     r = ldsample.convergence("zoneplate", "sobol", [4, 16, 64, 256], size=32, realizations=4)
     assert r["slope"] < -0.9  # Owen-scrambled Sobol converges much faster than N^-1/2 here
     assert all(row["ci95"] >= 0 for row in r["rows"])
+
+
+def test_analytic_integrands_and_their_convergence():
+    from ldsample.rendering import INTEGRANDS
+
+    g = (np.arange(2000) + 0.5) / 2000
+    grid = np.stack(np.meshgrid(g, g, indexing="ij"), -1).reshape(-1, 2)
+    for name, (f, exact) in INTEGRANDS.items():
+        assert f(grid).mean() == pytest.approx(exact, abs=2e-4), name
+    smooth = ldsample.integrand_convergence("gaussian", "sobol", [16, 64, 256, 1024], realizations=16)
+    rough = ldsample.integrand_convergence("gaussian", "random", [16, 64, 256, 1024], scramble="none", realizations=16)
+    assert smooth["slope"] < -1.0 < -0.7 < rough["slope"] < -0.3
+    with pytest.raises(ValueError, match="disk, edge, gaussian, bilinear"):
+        ldsample.integrand_convergence("cube", "sobol", [4])

@@ -11,7 +11,7 @@ from ._api import catalogue, generator_names, points
 from ._core import __version__
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
 from .metrics import discrepancy
-from .rendering import convergence, reference, render, rmse
+from .rendering import convergence, integrand_convergence, reference, render, rmse
 from .search import search_gfsr, search_lattice
 from .stats import cap_discrepancy, min_distance, periodogram, pixel_discrepancy, radial_spectrum, t_value
 
@@ -27,6 +27,7 @@ __all__ = [
     "convergence",
     "discrepancy",
     "generator_names",
+    "integrand_convergence",
     "min_distance",
     "periodogram",
     "pixel_discrepancy",

@@ -185,3 +185,60 @@ def convergence(
     slope = float(np.polyfit(x, y, 1)[0]) if len(rows) > 1 else float("nan")
     return {"scene": scene, "sampler": sampler, "strategy": strategy, "scramble": scramble, "size": size,
             "realizations": k, "rows": rows, "slope": slope}
+
+
+# Analytic pixel integrands on [0, 1]^2 with exact integrals, for convergence studies.
+def _disk(p: np.ndarray) -> np.ndarray:
+    return (((p[:, 0] - 0.5) ** 2 + (p[:, 1] - 0.5) ** 2) < 0.4**2).astype(float)
+
+
+def _edge(p: np.ndarray) -> np.ndarray:
+    return (p[:, 1] < 0.3 + 0.4 * p[:, 0]).astype(float)  # a slanted step edge
+
+
+def _gauss(p: np.ndarray) -> np.ndarray:
+    return np.exp(-((p[:, 0] - 0.5) ** 2 + (p[:, 1] - 0.5) ** 2) / (2 * 0.15**2))
+
+
+def _bilinear(p: np.ndarray) -> np.ndarray:
+    return p[:, 0] * p[:, 1]
+
+
+INTEGRANDS: dict[str, tuple[Callable[[np.ndarray], np.ndarray], float]] = {
+    "disk": (_disk, math.pi * 0.4**2),
+    "edge": (_edge, 0.5),  # y < 0.3 + 0.4 x: area 0.3 + 0.2
+    "gaussian": (_gauss, 2 * math.pi * 0.15**2 * math.erf(0.5 / (0.15 * math.sqrt(2))) ** 2),
+    "bilinear": (_bilinear, 0.25),
+}
+
+
+def integrand_convergence(
+    integrand: str,
+    sampler: str,
+    spps: list[int],
+    *,
+    scramble: str = "owen",
+    realizations: int = 32,
+    **params: Any,
+) -> dict[str, Any]:
+    """RMS error of the N-point estimate of an analytic integrand's integral over [0,1]^2
+    (``disk``, ``edge``, ``gaussian``, ``bilinear``) over independent randomizations (seeds
+    0..realizations-1), with 95% intervals and the fitted log-log slope."""
+    from ._api import points
+
+    if integrand not in INTEGRANDS:
+        raise ValueError(f"unknown integrand '{integrand}'; allowed: {', '.join(INTEGRANDS)}")
+    f, exact = INTEGRANDS[integrand]
+    k = check_int(realizations, "realizations", 2)
+    rows = []
+    for n in spps:
+        errs = np.array([f(points(sampler, n, 2, scramble=scramble, seed=s, **params)).mean() - exact for s in range(k)])
+        sq = errs**2
+        rms = float(np.sqrt(sq.mean()))
+        # 95% interval of the RMS from the interval of the mean squared error
+        half = 1.96 * sq.std(ddof=1) / math.sqrt(k)
+        lo, hi = math.sqrt(max(sq.mean() - half, 0.0)), math.sqrt(sq.mean() + half)
+        rows.append({"spp": n, "rmse": rms, "ci95": (hi - lo) / 2, "low": lo, "high": hi})
+    x, y = np.log([r["spp"] for r in rows]), np.log([max(r["rmse"], 1e-300) for r in rows])
+    return {"integrand": integrand, "exact": exact, "sampler": sampler, "scramble": scramble, "strategy": "points",
+            "realizations": k, "rows": rows, "slope": float(np.polyfit(x, y, 1)[0]) if len(rows) > 1 else float("nan")}

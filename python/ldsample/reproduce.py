@@ -258,6 +258,15 @@ def section_convergence(out: Path, preset: Preset, seed: int) -> dict:
             result["slopes"][f"{scene}/{name}"] = r["slope"]
         png = plot_convergence(res, out / "figures" / f"convergence_{scene}.png", title=f"{scene} {size}^2: RMSE vs spp")
         result["figures"][scene] = str(png.relative_to(out))
+    from .rendering import INTEGRANDS, integrand_convergence
+
+    for name in INTEGRANDS:
+        res = [integrand_convergence(name, g, spps, scramble=scr, realizations=max(8, preset.conv_k * 4))
+               for g, scr in (("sobol", "owen"), ("random", "none"), ("halton", "digit-permutation"))]
+        for r in res:
+            result["slopes"][f"integrand {name}/{r['sampler']}"] = r["slope"]
+        png = plot_convergence(res, out / "figures" / f"convergence_integrand_{name}.png", title=f"{name}: RMSE of the estimate vs N")
+        result["figures"][f"integrand {name}"] = str(png.relative_to(out))
         _write_csv(out / "data" / f"convergence_{scene}.csv",
                    [{"generator": r["sampler"], "strategy": r["strategy"], "scramble": r["scramble"], "spp": row["spp"],
                      "rmse": row["rmse"], "ci95": row["ci95"]} for r in res for row in r["rows"]])
