@@ -36,7 +36,7 @@ def main() -> None:
     a = ap.parse_args()
     print(f"# zone plate {a.size}^2; cores: {os.cpu_count()}; {platform.processor() or platform.machine()}; ldsample {ldsample.__version__}")
     ref = ldsample.reference("zoneplate", a.size)
-    print(f"{'generator':32s} {'spp':>4s} {'render s':>9s} {'vs random':>9s} {'sampling s':>10s} {'ns/sample':>9s} {'rmse':>10s} {'rmse 0-255':>10s}")
+    print(f"{'generator':32s} {'spp':>4s} {'render s':>9s} {'vs random':>9s} {'1 thread s':>10s} {'sampling s':>10s} {'ns/sample':>9s} {'rmse':>10s} {'rmse 0-255':>10s}")
     for spp in a.spps:
         base = None
         for label, name, strategy, scr, params in ROWS:
@@ -45,11 +45,13 @@ def main() -> None:
             ldsample.render("zoneplate", name, spp, size=64, strategy=strategy, scramble=scr, seed=1, **params)  # warm up
             img, st = ldsample.render("zoneplate", name, spp, size=a.size, strategy=strategy, scramble=scr, seed=1, **params)
             t = st["render_seconds"]
+            t1 = ldsample.render("zoneplate", name, spp, size=a.size, strategy=strategy, scramble=scr, seed=1, workers=1,
+                                 time_sampling=False, **params)[1]["render_seconds"]
             base = t if base is None else base
             e = ldsample.rmse(img, ref)
             ss = st["sampling_seconds"]
             ns = st["ns_per_sample"]
-            print(f"{label:32s} {spp:4d} {t:9.3f} {t / base:8.2f}x {ss if ss is not None else float('nan'):10.3f} "
+            print(f"{label:32s} {spp:4d} {t:9.3f} {t / base:8.2f}x {t1:10.3f} {ss if ss is not None else float('nan'):10.3f} "
                   f"{ns if ns is not None else float('nan'):9.2f} {e:10.3e} {255 * e:10.4f}")
         print()
     img, st = ldsample.render("scene", "sobol", 16, size=a.size, strategy="scramble", scramble="owen", seed=1)
