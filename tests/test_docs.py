@@ -5,7 +5,7 @@ import importlib
 
 import pytest
 
-MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy", "ldsample.metrics", "ldsample.search", "ldsample.stats", "ldsample.rendering"]
+MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy", "ldsample.metrics", "ldsample.search", "ldsample.stats", "ldsample.rendering", "ldsample.warps"]
 
 
 @pytest.mark.parametrize("name", MODULES)

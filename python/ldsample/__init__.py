@@ -9,6 +9,7 @@ array([[0.        , 0.        ],
 
 from ._api import catalogue, generator_names, points
 from ._core import __version__
+from . import warps
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
 from .metrics import discrepancy
 from .rendering import convergence, integrand_convergence, reference, render, rmse
@@ -39,4 +40,5 @@ __all__ = [
     "search_gfsr",
     "search_lattice",
     "t_value",
+    "warps",
 ]

@@ -309,6 +309,33 @@ fn zoneplate_exact<'py>(py: Python<'py>, width: usize, height: usize) -> PyResul
     Ok(r.into_pyarray(py).reshape([height, width])?)
 }
 
+/// A warp (or its inverse) applied to the rows of x; params flattened.
+#[pyfunction]
+#[pyo3(signature = (name, x, params, inverse=false, workers=None))]
+fn warp<'py>(py: Python<'py>, name: &str, x: numpy::PyReadonlyArray2<'_, f64>, params: Vec<f64>, inverse: bool, workers: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = x.as_array();
+    let n = a.nrows();
+    let flat: Vec<f64> = a.iter().copied().collect();
+    let name = name.to_string();
+    let (out, d) = py
+        .allow_threads(move || with_workers(workers, || ldsample::warps::apply(&name, &flat, &params, inverse)))
+        .map_err(to_py)?
+        .map_err(to_py)?;
+    Ok(out.into_pyarray(py).reshape([n, d])?)
+}
+
+/// The measure (area or solid angle) of a warp's domain.
+#[pyfunction]
+fn warp_measure(name: &str, params: Vec<f64>) -> PyResult<f64> {
+    ldsample::warps::measure(name, &params).map_err(to_py)
+}
+
+/// Exact irradiance from a uniformly emitting polygon (Lambert's formula), clipped to the horizon.
+#[pyfunction]
+fn polygon_irradiance(dirs: Vec<[f64; 3]>, normal: [f64; 3], radiance: f64) -> f64 {
+    ldsample::warps::polygon_irradiance(&dirs, normal, radiance)
+}
+
 /// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
 #[pyfunction]
 fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
@@ -367,6 +394,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(min_distance, m)?)?;
     m.add_function(wrap_pyfunction!(cap_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(render, m)?)?;
+    m.add_function(wrap_pyfunction!(warp, m)?)?;
+    m.add_function(wrap_pyfunction!(warp_measure, m)?)?;
+    m.add_function(wrap_pyfunction!(polygon_irradiance, m)?)?;
     m.add_function(wrap_pyfunction!(zoneplate_exact, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

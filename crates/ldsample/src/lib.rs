@@ -36,6 +36,7 @@ pub mod spectrum;
 pub mod sphere;
 pub mod star2d_blocked;
 pub mod star_bound;
+pub mod warps;
 pub mod word;
 
 pub use error::{Error, Result};
