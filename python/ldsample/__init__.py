@@ -11,6 +11,7 @@ from ._api import catalogue, generator_names, points
 from ._core import __version__
 from . import warps
 from .engines import AnsiRand, Engine, Halton, Random, Sobol
+from .lighting import lighting_study
 from .metrics import discrepancy
 from .rendering import convergence, integrand_convergence, reference, render, rmse
 from .search import search_gfsr, search_lattice
@@ -29,6 +30,7 @@ __all__ = [
     "discrepancy",
     "generator_names",
     "integrand_convergence",
+    "lighting_study",
     "min_distance",
     "periodogram",
     "pixel_discrepancy",

@@ -137,7 +137,7 @@ pub fn catalogue() -> Vec<GeneratorInfo> {
             doc: "full-period GFSR / Tausworthe set: all overlapping tuples over one period plus the origin, N = 2^m",
             randomizations: &["none", "digital-shift", "owen"],
             params: vec![
-                p("preset", "by N: n16, n64, n256", "searched optimum for N = 16, 64, 256 (exact D*)"),
+                p("preset", "by N: n16, n64, n256, n1024", "searched optimum for N = 16, 64, 256, 1024 (exact D*)"),
                 p("poly", "from preset", "primitive polynomial of degree m as a bit mask including x^m (e.g. 19 = x^4 + x + 1)"),
                 p("delay", "from preset", "GFSR column delay (bit j of U_n is a_{n + j delay})"),
                 p("decimation", "none", "Tausworthe decimation s instead of a delay (bit j of U_n is a_{s n + j})"),
@@ -729,7 +729,7 @@ fn build_gfsr_set(rd: &ParamReader, n: u64, d: usize) -> Result<GfsrSet> {
                 })?,
                 None => crate::gfsr_set::PRESETS.iter().find(|p| p.m == m).ok_or_else(|| {
                     Error::invalid(format!(
-                        "gfsr-set: no shipped preset for N = {n} (presets: N = 16, 64, 256); give poly and delay, or find them with `ldsample search gfsr -n {n}`"
+                        "gfsr-set: no shipped preset for N = {n} (presets: N = 16, 64, 256, 1024); give poly and delay, or find them with `ldsample search gfsr -n {n}`"
                     ))
                 })?,
             };

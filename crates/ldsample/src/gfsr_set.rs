@@ -40,10 +40,13 @@ pub struct Preset {
 /// Results of `ldsample search gfsr -n N` for N = 16, 64, 256 (GFSR column delay, m-bit words,
 /// exact D*, ties broken by the smaller polynomial mask, then the smaller delay). The unit test
 /// `presets_are_the_search_optima` re-runs the search.
-pub const PRESETS: [Preset; 3] = [
+pub const PRESETS: [Preset; 4] = [
     Preset { name: "n16", m: 4, poly: 0b1_0011, mode: Mode::Gfsr { delay: 2 }, star: 0.125 },
     Preset { name: "n64", m: 6, poly: 0b100_0011, mode: Mode::Gfsr { delay: 20 }, star: 0.04296875 },
     Preset { name: "n256", m: 8, poly: 0b1_0110_0011, mode: Mode::Gfsr { delay: 61 }, star: 0.0128173828125 },
+    // x^10 + x^9 + x^5 + x^4 + x^2 + x + 1 (ties with 1891, delay 818); the search takes ~13 s,
+    // so the unit test checks its D* and re-runs the search only for m <= 8
+    Preset { name: "n1024", m: 10, poly: 1591, mode: Mode::Gfsr { delay: 205 }, star: 0.0038700103759765625 },
 ];
 
 /// A built full-period set.
@@ -230,9 +233,11 @@ mod tests {
     #[test]
     fn presets_are_the_search_optima() {
         for p in PRESETS {
-            let best = search(p.m, SearchMode::Gfsr, None, 1, &|_, _| {}).unwrap()[0];
-            assert_eq!((best.poly, best.mode), (p.poly, p.mode), "{}", p.name);
-            assert_eq!(best.star, p.star, "{}", p.name);
+            if p.m <= 8 {
+                let best = search(p.m, SearchMode::Gfsr, None, 1, &|_, _| {}).unwrap()[0];
+                assert_eq!((best.poly, best.mode), (p.poly, p.mode), "{}", p.name);
+                assert_eq!(best.star, p.star, "{}", p.name);
+            }
             let s = GfsrSet::new(p.poly, p.mode, None, 2).unwrap();
             assert_eq!(discrepancy::star_2d(&s.pairs()).unwrap().value, p.star);
         }
