@@ -59,10 +59,21 @@ def cmd_points(a: argparse.Namespace) -> None:
 
 def cmd_plot(a: argparse.Namespace) -> None:
     from . import points
-    from .plot import plot_point_sets
+    from .plot import plot_point_sets, plot_spherical_triangle_points
 
     if not a.output.lower().endswith(".png"):
         raise UserError(f"-o must name a .png file; got '{a.output}'")
+    if a.names and a.names[0] == "sphere":
+        from .warps import spherical_triangle
+
+        names = a.names[1:]
+        if not names:
+            raise UserError("plot sphere needs generator names")
+        tri = ([0.0, 0.0, 1.0], [0.9, 0.0, 0.45], [0.2, 0.85, 0.5])
+        rows = [(name, {n: spherical_triangle(points(name, n, 2, scramble=a.scramble, seed=a.seed, **_parse_params(a.param)), *tri)
+                        for n in a.n}) for name in names]
+        print(plot_spherical_triangle_points(rows, tri, a.output, title="points on a spherical triangle (Arvo's map)"))
+        return
     rows = []
     for name in a.names:
         sets = {n: points(name, n, 2, scramble=a.scramble, seed=a.seed, **_parse_params(a.param)) for n in a.n}
@@ -184,7 +195,7 @@ def cmd_render(a: argparse.Namespace) -> None:
     if not a.output.lower().endswith(".png"):
         raise UserError(f"-o must name a .png file; got '{a.output}'")
     img, stats = render(a.scene, a.sampler, a.spp, size=a.size, strategy=a.strategy, scramble=a.scramble,
-                        seed=a.seed, **_parse_params(a.param))
+                        seed=a.seed, tables=a.tables, table_xor=a.table_xor, **_parse_params(a.param))
     ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp)
     out = Path(a.output)
     save_image(img, out)
@@ -240,7 +251,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", default=None, help="file (default: stdout)")
     s.set_defaults(func=cmd_points)
 
-    s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5")
+    s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5 ('plot sphere NAME...': Figs. 7-12)")
     s.add_argument("names", nargs="+")
     s.add_argument("-n", type=_pos_int, nargs="+", default=[16, 64])
     s.add_argument("--scramble", default="none")
@@ -294,7 +305,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("scene", choices=["zoneplate", "scene"])
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global", "stream"])
+    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global", "stream", "table"])
+    s.add_argument("--tables", type=_pos_int, default=16, help="table strategy: patterns K")
+    s.add_argument("--table-xor", action="store_true", help="table strategy: per-pixel XOR scramble on top")
     s.add_argument("--spp", type=_pos_int, required=True)
     s.add_argument("--size", type=_pos_int, default=512)
     s.add_argument("--seed", type=_nonneg_int, default=0)

@@ -132,3 +132,37 @@ def plot_convergence(results: list[dict], out: str | Path, title: str = "") -> P
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def plot_spherical_triangle_points(rows: Sequence[tuple[str, dict[int, np.ndarray]]], tri: Sequence[Sequence[float]],
+                                   out: str | Path, title: str = "") -> Path:
+    """Figs. 7-12 style: each generator's points mapped onto a spherical triangle, in 3D with the
+    triangle's outline (great arcs); generators across, sizes down."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    sizes = sorted({n for _, sets in rows for n in sets})
+    fig = plt.figure(figsize=(3.0 * len(rows), 3.0 * len(sizes)))
+    verts = [np.asarray(v, float) / np.linalg.norm(v) for v in tri]
+    arcs = []
+    for i in range(3):
+        a, b = verts[i], verts[(i + 1) % 3]
+        t = np.linspace(0, 1, 60)[:, None]
+        p = (1 - t) * a + t * b
+        arcs.append(p / np.linalg.norm(p, axis=1, keepdims=True))
+    for r, n in enumerate(sizes):
+        for c, (label, sets) in enumerate(rows):
+            ax = fig.add_subplot(len(sizes), len(rows), r * len(rows) + c + 1, projection="3d")
+            p = sets[n]
+            ax.scatter(p[:, 0], p[:, 1], p[:, 2], s=2 if n > 300 else 4, c="k", depthshade=False)
+            for arc in arcs:
+                ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:red", lw=1)
+            ax.set_title(f"{label}\nN = {n}", fontsize=8)
+            ax.view_init(elev=70, azim=-60)
+            ax.set_axis_off()
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out

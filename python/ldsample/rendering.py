@@ -25,7 +25,7 @@ from . import __version__, _core
 from ._api import check_int, check_seed, check_workers
 
 SCENES = ("zoneplate", "scene")
-STRATEGIES = ("same", "shift", "scramble", "global", "stream")
+STRATEGIES = ("same", "shift", "scramble", "global", "stream", "table")
 SCENE_VERSION = {"zoneplate": 1, "scene": 1}
 
 
@@ -46,6 +46,8 @@ def render(
     seed: int = 0,
     workers: int | None = None,
     time_sampling: bool = True,
+    tables: int = 16,
+    table_xor: bool = False,
     **params: Any,
 ) -> tuple[np.ndarray, dict[str, Any]]:
     """Renders `scene` ("zoneplate" or "scene") at `size` (an int or (width, height)) with
@@ -53,7 +55,9 @@ def render(
     ``same`` (one pattern in every pixel), ``shift`` (per-pixel Cranley-Patterson shift),
     ``scramble`` (per-pixel seed for the randomization `scramble`), ``global`` (one sequence
     over the image plane) or ``stream`` (pixel p takes rows p*spp.. of one sequence, as a
-    pseudo-random generator is used). Returns the image (height, width) in [0, 1] and timing stats."""
+    pseudo-random generator is used) or ``table`` (the paper's lookup tables: `tables` = K
+    precomputed patterns, pixel p uses pattern hash(p) mod K, `table_xor` adds a per-pixel XOR
+    scramble). Returns the image (height, width) in [0, 1] and timing stats."""
     _check_scene(scene)
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy '{strategy}'; allowed: {', '.join(STRATEGIES)}")
@@ -61,10 +65,11 @@ def render(
     w, h = check_int(w, "width", 1), check_int(h, "height", 1)
     spp = check_int(spp, "spp", 1)
     seed = check_seed(seed) or 0
-    img, rs, ss, n, th = _core.render(scene, sampler, spp, w, h, strategy, scramble, seed, params, check_workers(workers), time_sampling)
+    img, rs, ss, n, th = _core.render(scene, sampler, spp, w, h, strategy, scramble, seed, params, check_workers(workers),
+                                      time_sampling, check_int(tables, "tables", 1), bool(table_xor))
     stats = {
         "scene": scene, "sampler": sampler, "spp": spp, "width": w, "height": h, "strategy": strategy,
-        "scramble": scramble, "seed": seed, "render_seconds": rs,
+        "scramble": scramble, "seed": seed, "render_seconds": rs, "tables": tables if strategy == "table" else None,
         "sampling_seconds": ss if time_sampling and not math.isnan(ss) else None,
         "samples": n, "threads": th,
         "ns_per_sample": (ss / n * 1e9) if time_sampling and not math.isnan(ss) else None,

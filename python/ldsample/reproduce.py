@@ -48,12 +48,14 @@ class Preset:
     ref_k: int  # ... and independent renders averaged
     conv_max: int  # convergence up to this spp
     conv_k: int  # randomizations per convergence point
+    light_configs: int = 100  # lighting study configurations
+    light_image: int = 16  # lighting image study grid
 
 
 PRESETS = {
-    "tiny": Preset("tiny", (16,), 4, (16, 64), 16, 64, 2, 16, 2),
-    "quick": Preset("quick", (16, 64), 32, (16, 64, 256), 256, 1024, 4, 256, 4),
-    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256), 512, 4096, 4, 4096, 16),
+    "tiny": Preset("tiny", (16,), 4, (16, 64), 16, 64, 2, 16, 2, 20, 4),
+    "quick": Preset("quick", (16, 64), 32, (16, 64, 256), 256, 1024, 4, 256, 4, 300, 32),
+    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256), 512, 4096, 4, 4096, 16, 1000, 64),
 }
 
 # SEED.md Tables 1, 2 (CPU seconds on the HP9000/770) and 4, 5 (RMS error; Table 5 reads as
@@ -273,11 +275,55 @@ def section_convergence(out: Path, preset: Preset, seed: int) -> dict:
     return result
 
 
+def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
+    """Section 5: Figs. 7-12 (points on a spherical triangle), the direct-lighting RMSE study
+    with the verdict on the > 47% claim, and Table 6 (lookup tables: speed and artifacts)."""
+    from .lighting import lighting_study
+    from .plot import plot_spherical_triangle_points, save_error_image, save_image
+    from .rendering import reference, render, rmse
+    from .warps import spherical_triangle
+
+    tri = ([0.0, 0.0, 1.0], [0.9, 0.0, 0.45], [0.2, 0.85, 0.5])
+    sizes = (256, 1024) if preset.name != "tiny" else (64,)
+    figs = [("Sobol", "sobol", "none"), ("GFSR", "gfsr-set", "none"), ("good lattice", "lattice", "none"),
+            ("Hammersley", "hammersley", "none"), ("jittered", "jittered", "none"), ("rand()", "ansi-rand", "none")]
+    rows = [(label, {n: spherical_triangle(points(name, n, 2, scramble=scr, seed=seed), *tri) for n in sizes}) for label, name, scr in figs]
+    png = plot_spherical_triangle_points(rows, tri, out / "figures" / "spherical_triangle_points.png",
+                                         title="Figs. 7-12: points on a spherical triangle (Arvo's map)")
+    ns = [16, 64, 256, 1024] if preset.name != "tiny" else [16, 64]
+    study = lighting_study(ns=ns, configs=preset.light_configs, image=preset.light_image, seed=seed)
+    _write_csv(out / "data" / "lighting_rmse.csv", study["rows"])
+    if study["image_rows"]:
+        _write_csv(out / "data" / "lighting_image_rmse.csv", study["image_rows"])
+    # Table 6: lookup tables against direct generation, and quality against K
+    size = preset.image
+    ref = reference("zoneplate", size)
+    t6 = []
+    for label, name, strategy, scr in [("GFSR M521", "gfsr", "stream", "none"), ("Sobol", "sobol", "stream", "none"),
+                                       ("Sobol, Owen", "sobol", "scramble", "owen"), ("random", "random", "stream", "none"),
+                                       ("Halton", "halton", "stream", "none"), ("rand()", "ansi-rand", "stream", "none")]:
+        img, st = render("zoneplate", name, 64, size=size, strategy=strategy, scramble=scr, seed=seed)
+        row = {"pattern": label, "direct_seconds": st["render_seconds"], "direct_rmse_255": rmse(img, ref, scale=255)}
+        for k in (1, 16, 256):
+            timg, tst = render("zoneplate", name, 64, size=size, strategy="table", tables=k, scramble=scr, seed=seed)
+            row[f"table{k}_seconds"] = tst["render_seconds"]
+            row[f"table{k}_rmse_255"] = rmse(timg, ref, scale=255)
+            if name == "gfsr":
+                save_image(timg, out / "images" / f"zoneplate_gfsr_table{k}.png")
+                save_error_image(timg - ref, out / "images" / f"zoneplate_gfsr_table{k}_error.png", limit=0.25)
+        row["speedup_table16"] = row["direct_seconds"] / row["table16_seconds"]
+        t6.append(row)
+    _write_csv(out / "data" / "table6_lookup.csv", t6)
+    return {"figure": str(png.relative_to(out)), "lighting": {k: study[k] for k in ("rows", "image_rows", "improvement_vs", "verdict")},
+            "table6": t6, "csv": ["data/lighting_rmse.csv", "data/table6_lookup.csv"]}
+
+
 SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {
     "figures": section_figures,
     "discrepancy": section_discrepancy,
     "render": section_render,
     "convergence": section_convergence,
+    "lighting": section_lighting,
 }
 
 

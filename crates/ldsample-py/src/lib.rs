@@ -270,7 +270,7 @@ fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers:
 
 /// Renders a scene: (image (height, width), render_seconds, sampling_seconds, samples, threads).
 #[pyfunction]
-#[pyo3(signature = (scene, sampler, spp, width, height, strategy="same", scramble="none", seed=0, params=None, workers=None, time_sampling=true))]
+#[pyo3(signature = (scene, sampler, spp, width, height, strategy="same", scramble="none", seed=0, params=None, workers=None, time_sampling=true, tables=16, table_xor=false))]
 #[allow(clippy::too_many_arguments)]
 fn render<'py>(
     py: Python<'py>,
@@ -285,12 +285,14 @@ fn render<'py>(
     params: Option<&Bound<'_, PyDict>>,
     workers: Option<usize>,
     time_sampling: bool,
+    tables: usize,
+    table_xor: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, u64, usize)> {
     use ldsample::render::sampler::{SamplerSpec, Strategy};
     let p = to_params(params)?;
     let st = Strategy::parse(strategy).map_err(to_py)?;
     let sc = ldsample::render::scene::scene(scene, width, height).map_err(to_py)?;
-    let spec = SamplerSpec { name: sampler.to_string(), scramble: scramble.to_string(), seed, spp, dims: 2 + sc.extra_dims(), strategy: st, params: p };
+    let spec = SamplerSpec { name: sampler.to_string(), scramble: scramble.to_string(), seed, spp, dims: 2 + sc.extra_dims(), strategy: st, params: p, tables, table_xor };
     let (img, stats) = py
         .allow_threads(move || with_workers(workers, || ldsample::render::render(sc.as_ref(), &spec, width, height, time_sampling)))
         .map_err(to_py)?

@@ -167,7 +167,7 @@ mod tests {
     use crate::generator::Params;
 
     fn spec(name: &str, scr: &str, strategy: Strategy, spp: usize) -> SamplerSpec {
-        SamplerSpec { name: name.into(), scramble: scr.into(), seed: 3, spp, dims: 2, strategy, params: Params::new() }
+        SamplerSpec { name: name.into(), scramble: scr.into(), seed: 3, spp, dims: 2, strategy, params: Params::new(), tables: 16, table_xor: false }
     }
 
     #[test]
@@ -204,7 +204,7 @@ mod tests {
     fn renders_are_thread_count_independent_and_converge() {
         let z = scene::ZonePlate { width: 64, height: 64 };
         let exact = exact::zoneplate_reference(&z);
-        for (name, scr, st) in [("sobol", "owen", Strategy::Scramble), ("halton", "digit-permutation", Strategy::Scramble), ("sobol", "none", Strategy::Shift), ("sobol", "none", Strategy::Same), ("sobol", "none", Strategy::Global), ("gfsr", "none", Strategy::Stream)] {
+        for (name, scr, st) in [("sobol", "owen", Strategy::Scramble), ("halton", "digit-permutation", Strategy::Scramble), ("sobol", "none", Strategy::Shift), ("sobol", "none", Strategy::Same), ("sobol", "none", Strategy::Global), ("gfsr", "none", Strategy::Stream), ("gfsr", "none", Strategy::Table)] {
             let sp = spec(name, scr, st, 64);
             let a = crate::parallel::with_workers(Some(1), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
             let b = crate::parallel::with_workers(Some(2), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;

@@ -8,7 +8,10 @@
 //!   bit-identical to building the generator with that seed;
 //! - `global`: one sequence over the whole image plane (handled by the renderer);
 //! - `stream`: pixel p takes rows p spp .. (p + 1) spp of one sequence (how a pseudo-random
-//!   generator such as the paper's rand() is naturally used).
+//!   generator such as the paper's rand() is naturally used);
+//! - `table`: the paper's lookup tables (its section 5.2): K patterns precomputed once and
+//!   shared read-only, each pixel using pattern hash(pixel) mod K, optionally XOR-scrambled per
+//!   pixel on top. K = 1 repeats one pattern everywhere (the artifacts the paper warns of).
 
 use crate::error::{Error, Result};
 use crate::generator::{Generator, Output, Params, Value};
@@ -16,6 +19,8 @@ use crate::rng::{hash3, u64_to_unit_f64};
 use crate::scramble::Base2Kind;
 
 const PURPOSE_PIXEL_SHIFT: u64 = 0x5053_4846;
+const PURPOSE_TABLE: u64 = 0x5441_424c;
+const PURPOSE_TABLE_XOR: u64 = 0x5441_4258;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Strategy {
@@ -24,10 +29,11 @@ pub enum Strategy {
     Scramble,
     Global,
     Stream,
+    Table,
 }
 
 impl Strategy {
-    pub const NAMES: [&'static str; 5] = ["same", "shift", "scramble", "global", "stream"];
+    pub const NAMES: [&'static str; 6] = ["same", "shift", "scramble", "global", "stream", "table"];
     pub fn parse(s: &str) -> Result<Self> {
         Ok(match s {
             "same" => Strategy::Same,
@@ -35,6 +41,7 @@ impl Strategy {
             "scramble" => Strategy::Scramble,
             "global" => Strategy::Global,
             "stream" => Strategy::Stream,
+            "table" => Strategy::Table,
             _ => return Err(Error::unknown(format!("unknown pixel-sampler strategy '{s}'; allowed: {}", Self::NAMES.join(", ")))),
         })
     }
@@ -50,6 +57,9 @@ pub struct SamplerSpec {
     pub dims: usize,
     pub strategy: Strategy,
     pub params: Params,
+    /// table strategy: number of patterns K, and whether pixels XOR-scramble their pattern
+    pub tables: usize,
+    pub table_xor: bool,
 }
 
 pub struct PixelSampler {
@@ -61,6 +71,8 @@ pub struct PixelSampler {
     words: Option<(Vec<u32>, Base2Kind)>,
     /// stream: the one generator all pixels draw consecutive blocks from
     stream: Option<Generator>,
+    /// table: K patterns of spp x dims values, shared read-only
+    table: std::sync::Arc<Vec<f64>>,
 }
 
 impl PixelSampler {
@@ -77,7 +89,7 @@ impl PixelSampler {
             return Err(Error::invalid("the global strategy is one sequence over the image; the renderer handles it"));
         }
         let n = spec.spp as u64;
-        let mut s = PixelSampler { spec, width, pattern: Vec::new(), words: None, stream: None };
+        let mut s = PixelSampler { spec, width, pattern: Vec::new(), words: None, stream: None, table: Default::default() };
         let sp = &s.spec;
         match sp.strategy {
             Strategy::Same | Strategy::Shift => {
@@ -109,6 +121,26 @@ impl PixelSampler {
                     )));
                 }
                 s.stream = Some(g);
+            }
+            Strategy::Table => {
+                let k = sp.tables;
+                if !(1..=1 << 20).contains(&k) {
+                    return Err(Error::invalid(format!("table strategy: tables (K) must be in 1..=2^20; got {k}")));
+                }
+                let len = crate::limits::check_output(k as u64 * n, sp.dims as u64, 8)?;
+                let seq = crate::generator::catalogue().iter().any(|g| g.name == sp.name && g.kind == "sequence");
+                let mut t = vec![0.0; len];
+                if sp.scramble == "none" && seq {
+                    // consecutive blocks of one sequence
+                    let g = Generator::new(&sp.name, sp.dims, "none", Some(sp.seed), Some(k as u64 * n), &sp.params)?;
+                    g.fill(0, Output::F64(&mut t))?;
+                } else {
+                    for (i, chunk) in t.chunks_mut(sp.spp * sp.dims).enumerate() {
+                        let g = Generator::new(&sp.name, sp.dims, &sp.scramble, Some(crate::rng::hash2(sp.seed, i as u64)), Some(n), &sp.params)?;
+                        g.fill(0, Output::F64(chunk))?;
+                    }
+                }
+                s.table = std::sync::Arc::new(t);
             }
             Strategy::Global => unreachable!(),
         }
@@ -168,6 +200,20 @@ impl PixelSampler {
                         let g = Generator::new(&sp.name, d, &sp.scramble, Some(seed), Some(sp.spp as u64), &sp.params)?;
                         g.fill(0, Output::F64(out))?;
                     }
+                }
+            }
+            Strategy::Table => {
+                let k = (hash3(sp.seed, PURPOSE_TABLE, p) % sp.tables as u64) as usize;
+                let len = sp.spp * d;
+                let pat = &self.table[k * len..(k + 1) * len];
+                if sp.table_xor {
+                    let keys: Vec<u32> = (0..d).map(|j| hash3(sp.seed, PURPOSE_TABLE_XOR, p * d as u64 + j as u64) as u32).collect();
+                    for (i, (o, &x)) in out.iter_mut().zip(pat).enumerate() {
+                        let w = (x * 4_294_967_296.0) as u32;
+                        *o = (w ^ keys[i % d]) as f64 * (1.0 / 4_294_967_296.0);
+                    }
+                } else {
+                    out.copy_from_slice(pat);
                 }
             }
             Strategy::Stream => self.stream.as_ref().expect("built with the stream strategy").fill(p * sp.spp as u64, Output::F64(out))?,

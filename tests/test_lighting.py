@@ -1,0 +1,41 @@
+"""The 3D sampling study and the lookup-table strategy."""
+
+import numpy as np
+import pytest
+
+import ldsample
+from ldsample.lighting import configurations, estimate
+
+
+def test_estimates_converge_to_lamberts_formula():
+    cfg = configurations(5, seed=3)
+    for c in cfg:
+        u = ldsample.points("sobol", 1 << 14, 2, scramble="owen", seed=1)
+        assert estimate(c, u) == pytest.approx(c["exact"], rel=2e-3)
+
+
+def test_study_structure_and_verdict():
+    r = ldsample.lighting_study(ns=[16, 64], configs=40, image=8)
+    pats = {row["pattern"] for row in r["rows"]}
+    assert {"rand() (ANSI C)", "random (PCG64)", "jittered", "Sobol", "Hammersley", "Sobol, Owen-scrambled"} <= pats
+    assert all(np.isfinite(row["rmse"]) and row["rmse"] > 0 for row in r["rows"] + r["image_rows"])
+    v = r["verdict"]
+    assert set(v) >= {"best_improvement_vs_random", "holds_for_all_paper_lds_at_every_n", "holds_for_the_best_at_every_n"}
+    owen = [row["rmse"] for row in r["rows"] if row["pattern"] == "Sobol, Owen-scrambled"]
+    rnd = [row["rmse"] for row in r["rows"] if row["pattern"] == "random (PCG64)"]
+    assert all(a < b for a, b in zip(owen, rnd))
+
+
+def test_table_strategy():
+    ref = ldsample.reference("zoneplate", 64)
+    kw = dict(size=64, strategy="table", seed=2, time_sampling=False)
+    one = ldsample.render("zoneplate", "gfsr", 16, tables=1, **kw)[0]
+    many = ldsample.render("zoneplate", "gfsr", 16, tables=256, **kw)[0]
+    # K = 1 repeats one pattern: the error is the same function of position in every pixel
+    assert ldsample.rmse(many, ref) < ldsample.rmse(one, ref)
+    assert np.array_equal(many, ldsample.render("zoneplate", "gfsr", 16, tables=256, workers=1, **kw)[0])
+    xor = ldsample.render("zoneplate", "sobol", 16, tables=1, table_xor=True, **kw)[0]
+    same = ldsample.render("zoneplate", "sobol", 16, strategy="same", size=64, time_sampling=False)[0]
+    assert not np.array_equal(xor, same)
+    with pytest.raises(ValueError, match="tables"):
+        ldsample.render("zoneplate", "gfsr", 16, tables=0, **kw)
