@@ -26,6 +26,9 @@ ROWS = [
     ("Sobol, shift per pixel", "sobol", "shift", "none", {}),
     ("Halton, shift per pixel", "halton", "shift", "none", {}),
     ("Sobol, global", "sobol", "global", "none", {}),
+    ("GFSR M521, lookup table K=16", "gfsr", "table", "none", {"tables": 16}),
+    ("Sobol, lookup table K=16", "sobol", "table", "none", {"tables": 16}),
+    ("rand(), lookup table K=16", "ansi-rand", "table", "none", {"tables": 16}),
 ]
 
 
