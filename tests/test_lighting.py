@@ -20,7 +20,8 @@ def test_study_structure_and_verdict():
     assert {"rand() (ANSI C)", "random (PCG64)", "jittered", "Sobol", "Hammersley", "Sobol, Owen-scrambled"} <= pats
     assert all(np.isfinite(row["rmse"]) and row["rmse"] > 0 for row in r["rows"] + r["image_rows"])
     v = r["verdict"]
-    assert set(v) >= {"best_improvement_vs_random", "holds_for_all_paper_lds_at_every_n", "holds_for_the_best_at_every_n"}
+    assert set(v) >= {"vs_rand", "vs_random", "vs_jittered"}
+    assert set(v["vs_random"]) == {"best", "worst", "holds_for_every_paper_lds_at_every_n"}
     owen = [row["rmse"] for row in r["rows"] if row["pattern"] == "Sobol, Owen-scrambled"]
     rnd = [row["rmse"] for row in r["rows"] if row["pattern"] == "random (PCG64)"]
     assert all(a < b for a, b in zip(owen, rnd))

@@ -34,7 +34,9 @@ PAPER_GENERATORS = [
 
 def configurations(count: int, seed: int = 0) -> list[dict[str, np.ndarray]]:
     """A deterministic set of (triangle light, shading point, normal) configurations: lights of
-    varied size and distance above a point whose normal tilts up to 60 degrees."""
+    varied size and distance above a point whose normal tilts up to 60 degrees, every vertex at
+    least about 11 degrees above the tangent plane (so no configuration is dominated by a
+    grazing light, whose tiny irradiance would make relative errors meaningless)."""
     rng = np.random.default_rng(seed)
     out = []
     while len(out) < count:
@@ -45,7 +47,8 @@ def configurations(count: int, seed: int = 0) -> list[dict[str, np.ndarray]]:
         phi = rng.uniform(0, 2 * math.pi)
         n = np.array([math.sin(tilt) * math.cos(phi), math.sin(tilt) * math.sin(phi), math.cos(tilt)])
         e = polygon_irradiance(verts, np.zeros(3), n)
-        if e > 1e-4 and (verts[:, 2] > 0.05).all():
+        dirs = verts / np.linalg.norm(verts, axis=1, keepdims=True)
+        if e > 1e-3 and (dirs @ n > 0.2).all():
             out.append({"vertices": verts, "normal": n, "exact": e})
     return out
 
@@ -131,15 +134,18 @@ def lighting_study(
 
     result = {"configs": configs, "ns": ns, "rows": rows, "image_rows": img_rows,
               "improvement_vs": {b: improvement(rows, b) for b in ("ansi-rand", "random", "jittered")}}
-    lds = [p for p, g, s in gens if g in ("sobol", "gfsr-set", "lattice", "hammersley")]
-    best = {n: max((v for k, v in result["improvement_vs"]["random"].get(n, {}).items() if k in lds), default=float("nan"))
-            for n in ns}
-    worst = {n: min((v for k, v in result["improvement_vs"]["random"].get(n, {}).items() if k in lds), default=float("nan"))
-             for n in ns}
+    lds = [p for p, g, s in gens if g in ("sobol", "gfsr-set", "lattice", "hammersley") and s == "none"]
+
+    def span(base: str) -> dict:
+        imp = result["improvement_vs"][base]
+        vals = {n: [v for k, v in imp.get(n, {}).items() if k in lds] for n in ns}
+        return {"best": {n: max(v, default=float("nan")) for n, v in vals.items()},
+                "worst": {n: min(v, default=float("nan")) for n, v in vals.items()},
+                "holds_for_every_paper_lds_at_every_n": all(v and min(v) > 47 for v in vals.values())}
+
     result["verdict"] = {
-        "claim": "low-discrepancy points in Arvo's map improve on random numbers by more than 47%",
-        "best_improvement_vs_random": best, "worst_improvement_vs_random": worst,
-        "holds_for_all_paper_lds_at_every_n": all(w > 47 for w in worst.values()),
-        "holds_for_the_best_at_every_n": all(b > 47 for b in best.values()),
+        "claim": "low-discrepancy points in Arvo's map improve on the previous method by more than 47% (RMS error)",
+        "paper_lds": lds,
+        "vs_rand": span("ansi-rand"), "vs_random": span("random"), "vs_jittered": span("jittered"),
     }
     return result
