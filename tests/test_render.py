@@ -76,7 +76,7 @@ def test_scene_reference_is_cached(tmp_path, monkeypatch):
 @pytest.mark.parametrize("kwargs,needle", [
     (dict(scene="zoneplate", sampler="sobol", spp=0), ">= 1"),
     (dict(scene="zoneplate", sampler="jittered", spp=10, strategy="scramble"), "nearest valid sizes: 9"),
-    (dict(scene="teapot", sampler="sobol", spp=4), "zoneplate, scene"),
+    (dict(scene="teapot", sampler="sobol", spp=4), "zoneplate, scene, light"),
     (dict(scene="zoneplate", sampler="sobol", spp=4, size=0), ">= 1"),
     (dict(scene="zoneplate", sampler="sobol", spp=4, size=100000), "1..=8192"),
     (dict(scene="zoneplate", sampler="sobol", spp=4, strategy="tiles"), "same, shift, scramble, global, stream"),
@@ -105,3 +105,11 @@ def test_analytic_integrands_and_their_convergence():
     assert smooth["slope"] < -1.0 < -0.7 < rough["slope"] < -0.3
     with pytest.raises(ValueError, match="disk, edge, gaussian, bilinear"):
         ldsample.integrand_convergence("cube", "sobol", [4])
+
+
+def test_soft_shadow_scene_uses_four_dimensions():
+    ref = ldsample.reference("light", 24, spp=256, realizations=2, cache=False)
+    a = ldsample.render("light", "sobol", 64, size=24, strategy="scramble", scramble="owen", seed=1)[0]
+    b = ldsample.render("light", "random", 64, size=24, strategy="stream", seed=1)[0]
+    assert ldsample.rmse(a, ref) < ldsample.rmse(b, ref)
+    assert (ref >= 0).all() and ref.min() < 0.3 * ref.max()  # the occluder's shadow

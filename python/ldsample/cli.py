@@ -301,8 +301,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_spectrum)
 
-    s = sub.add_parser("render", help="render the zone plate or the test scene and measure its error")
-    s.add_argument("scene", choices=["zoneplate", "scene"])
+    s = sub.add_parser("render", help="render the zone plate, the test scene or the soft-shadow light scene, and measure its error")
+    s.add_argument("scene", choices=["zoneplate", "scene", "light"])
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
     s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global", "stream", "table"])

@@ -24,9 +24,9 @@ import numpy as np
 from . import __version__, _core
 from ._api import check_int, check_seed, check_workers
 
-SCENES = ("zoneplate", "scene")
+SCENES = ("zoneplate", "scene", "light")
 STRATEGIES = ("same", "shift", "scramble", "global", "stream", "table")
-SCENE_VERSION = {"zoneplate": 1, "scene": 1}
+SCENE_VERSION = {"zoneplate": 1, "scene": 1, "light": 1}
 
 
 def _check_scene(scene: str) -> str:

@@ -314,8 +314,24 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
         row["speedup_table16"] = row["direct_seconds"] / row["table16_seconds"]
         t6.append(row)
     _write_csv(out / "data" / "table6_lookup.csv", t6)
+    # soft shadows: pixel position and light sample (4 dimensions) through the pixel sampler
+    ssize = max(16, preset.image // 2)
+    sref, sinfo = reference("light", ssize, spp=max(64, preset.ref_spp // 2), realizations=preset.ref_k, detail=True)
+    soft = []
+    for label, name, strategy, scr in [("rand()", "ansi-rand", "stream", "none"), ("random", "random", "stream", "none"),
+                                       ("jittered", "jittered", "scramble", "none"), ("Sobol", "sobol", "same", "none"),
+                                       ("Halton, shifted", "halton", "shift", "none"), ("GFSR M521", "gfsr", "stream", "none"),
+                                       ("Sobol, Owen", "sobol", "scramble", "owen")]:
+        for spp in (16, 256):
+            img, st = render("light", name, spp, size=ssize, strategy=strategy, scramble=scr, seed=seed)
+            soft.append({"pattern": label, "strategy": strategy, "spp": spp, "rmse": rmse(img, sref), "render_seconds": st["render_seconds"]})
+            if spp == 16:
+                save_image(img / max(sref.max(), 1e-12), out / "images" / f"light_{name}-{strategy}_16spp.png")
+    save_image(sref / max(sref.max(), 1e-12), out / "images" / "light_reference.png")
+    _write_csv(out / "data" / "soft_shadow_rmse.csv", soft)
     return {"figure": str(png.relative_to(out)), "lighting": {k: study[k] for k in ("rows", "image_rows", "improvement_vs", "verdict")},
-            "table6": t6, "csv": ["data/lighting_rmse.csv", "data/table6_lookup.csv"]}
+            "table6": t6, "soft_shadows": {"size": ssize, "reference": sinfo, "rows": soft},
+            "csv": ["data/lighting_rmse.csv", "data/table6_lookup.csv", "data/soft_shadow_rmse.csv"]}
 
 
 SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {

@@ -186,11 +186,57 @@ impl Scene for Checker {
     }
 }
 
+/// Soft shadows: a Lambertian ground plane z = 0 seen from above over [-1, 1]^2, lit by a
+/// triangular area light and shadowed by a sphere between them. Sample dimensions 3 and 4 pick
+/// a point on the light through Arvo's spherical-triangle map, so pixel position and light
+/// sample are stratified together by the pixel sampler. Pixel value: albedo/pi times the
+/// one-sample irradiance estimate Omega cos(theta) V.
+#[derive(Debug, Clone)]
+pub struct SoftShadow {
+    pub width: usize,
+    pub height: usize,
+}
+
+const LIGHT: [[f64; 3]; 3] = [[-0.35, -0.25, 1.2], [0.55, -0.1, 1.3], [0.1, 0.55, 1.25]];
+const OCCLUDER: ([f64; 3], f64) = ([0.05, 0.05, 0.55], 0.22);
+
+impl Scene for SoftShadow {
+    fn name(&self) -> &'static str {
+        "light"
+    }
+    fn version(&self) -> u32 {
+        1
+    }
+    fn extra_dims(&self) -> usize {
+        2
+    }
+    fn eval(&self, x: f64, y: f64, extra: &[f64]) -> f64 {
+        let p = [-1.0 + 2.0 * x / self.width as f64, 1.0 - 2.0 * y / self.height as f64, 0.0];
+        let rel = |v: [f64; 3]| [v[0] - p[0], v[1] - p[1], v[2] - p[2]];
+        let tri = crate::warps::SphericalTriangle::new(rel(LIGHT[0]), rel(LIGHT[1]), rel(LIGHT[2]));
+        let d = tri.sample([extra[0], extra[1]]);
+        let cos = d[2].max(0.0);
+        // occluded if the ray from p hits the sphere in front of p
+        let (c, r) = OCCLUDER;
+        let oc = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
+        let b = dot(oc, d);
+        let q = dot(oc, oc) - r * r;
+        let disc = b * b - q;
+        let hit = disc >= 0.0 && -b + disc.sqrt() > 0.0;
+        if hit {
+            0.0
+        } else {
+            0.8 / std::f64::consts::PI * tri.area * cos
+        }
+    }
+}
+
 /// A scene by name.
 pub fn scene(name: &str, width: usize, height: usize) -> Result<Box<dyn Scene + Send>> {
     match name {
         "zoneplate" => Ok(Box::new(ZonePlate { width, height })),
         "scene" => Ok(Box::new(Checker { width, height })),
-        _ => Err(Error::unknown(format!("unknown scene '{name}'; allowed: zoneplate, scene"))),
+        "light" => Ok(Box::new(SoftShadow { width, height })),
+        _ => Err(Error::unknown(format!("unknown scene '{name}'; allowed: zoneplate, scene, light"))),
     }
 }
