@@ -299,8 +299,12 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
     size = preset.image
     ref = reference("zoneplate", size)
     t6 = []
-    for label, name, strategy, scr in [("GFSR M521", "gfsr", "stream", "none"), ("Sobol", "sobol", "stream", "none"),
-                                       ("Sobol, Owen", "sobol", "scramble", "owen"), ("random", "random", "stream", "none"),
+    # direct: each pixel generates its own samples (sequences continue a stream; point sets
+    # are rebuilt per pixel, as a renderer without tables would)
+    for label, name, strategy, scr in [("GFSR M521", "gfsr", "stream", "none"), ("GFSR full-period set", "gfsr-set", "scramble", "none"),
+                                       ("Sobol", "sobol", "stream", "none"), ("Sobol, Owen", "sobol", "scramble", "owen"),
+                                       ("good lattice", "lattice", "scramble", "none"), ("Hammersley", "hammersley", "scramble", "none"),
+                                       ("jittered", "jittered", "scramble", "none"), ("random", "random", "stream", "none"),
                                        ("Halton", "halton", "stream", "none"), ("rand()", "ansi-rand", "stream", "none")]:
         img, st = render("zoneplate", name, 64, size=size, strategy=strategy, scramble=scr, seed=seed)
         row = {"pattern": label, "direct_seconds": st["render_seconds"], "direct_rmse_255": rmse(img, ref, scale=255)}
