@@ -209,11 +209,16 @@ def cmd_render(a: argparse.Namespace) -> None:
 
 
 def cmd_reproduce(a: argparse.Namespace) -> None:
+    import os
+
+    if a.jobs is not None:
+        # the worker pool starts with the first parallel call, so this must come before any
+        os.environ["RAYON_NUM_THREADS"] = str(a.jobs)
     from . import reproduce
 
     preset = "full" if a.full else ("tiny" if a.tiny else "quick")
-    out = reproduce.run(a.out, preset=preset, seed=a.seed, only=a.only)
-    print(f"report written to {out.resolve()}")
+    out = reproduce.run(a.out, preset=preset, seed=a.seed, only=a.only, resume=a.resume, progress=not a.no_progress)
+    print(f"report written to {(out / 'index.html').resolve()}")
     for p in sorted(out.rglob("*.png")):
         print(f"  figure: {p.resolve()}")
 
@@ -326,7 +331,11 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--tiny", action="store_true", help="smallest sizes, for tests")
     s.add_argument("--out", default="ldsample-out", help="output folder (default ldsample-out)")
     s.add_argument("--seed", type=_nonneg_int, default=1)
-    s.add_argument("--only", nargs="+", default=None, metavar="SECTION")
+    s.add_argument("--only", nargs="+", default=None, metavar="SECTION",
+                   help="figures, discrepancy, render, convergence, lighting, spectra")
+    s.add_argument("--jobs", type=_pos_int, default=None, help="worker threads (default: all cores)")
+    s.add_argument("--resume", action="store_true", help="reuse sections finished before with the same version and parameters")
+    s.add_argument("--no-progress", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_reproduce)
     return p
 
@@ -340,6 +349,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except KeyboardInterrupt:
+        sys.stderr.write("ldsample: interrupted (a partial report was written where the run had reached)\n")
+        return 130
     return 0
 
 

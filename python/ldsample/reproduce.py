@@ -11,6 +11,8 @@ from __future__ import annotations
 import json
 import platform
 import time
+
+import numpy as np
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -347,9 +349,64 @@ SECTIONS: dict[str, Callable[[Path, Preset, int], dict]] = {
 }
 
 
+def section_spectra(out: Path, preset: Preset, seed: int) -> dict:
+    """Beyond the paper: periodograms (averaged over realizations), radial power and anisotropy."""
+    from .plot import plot_spectrum
+    from .stats import periodogram, radial_spectrum
+
+    n = 1024 if preset.name != "tiny" else 256
+    k = max(2, preset.conv_k * 2)
+    size = 64 if preset.name != "tiny" else 32
+    figs, stats = {}, {}
+    for label, name, scr in [("Sobol, Owen", "sobol", "owen"), ("random", "random", "none"), ("jittered", "jittered", "none"),
+                             ("Halton, permuted", "halton", "digit-permutation"), ("Poisson disk", "poisson-disk", "none")]:
+        sets = [points(name, n, 2, scramble=scr, seed=seed + r) for r in range(k)]
+        p = periodogram(sets, size)
+        rad = radial_spectrum(p)
+        slug = name + ("-" + scr if scr != "none" else "")
+        png = plot_spectrum(p, rad, out / "figures" / f"spectrum_{slug}.png", title=f"{label}: N = {n}, {k} realizations")
+        figs[label] = str(png.relative_to(out))
+        low = rad["mean"][: max(1, len(rad["mean"]) // 8)]
+        stats[label] = {"low_frequency_power": float(np.mean(low)), "mean_anisotropy_db": float(np.nanmean(rad["anisotropy_db"]))}
+    return {"n": n, "realizations": k, "size": size, "figures": figs, "stats": stats}
+
+
+SECTIONS["spectra"] = section_spectra
+
+# Rough seconds per section on this 2-core machine (quick preset), for the progress bar's ETA.
+WEIGHTS = {"figures": 1, "discrepancy": 1, "render": 9, "convergence": 8, "lighting": 11, "spectra": 2}
+
+
+def _machine() -> dict:
+    import os
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import numpy
+
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "numpy": numpy.__version__,
+            "platform": platform.platform()}
+
+
+def _cache_key(section: str, preset: str, seed: int) -> str:
+    import hashlib
+
+    return hashlib.sha1(f"{__version__}|{section}|{preset}|{seed}|{PRESETS[preset]}".encode()).hexdigest()[:16]
+
+
 def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] | None = None,
-        log: Callable[[str], None] = print) -> Path:
-    """Runs the sections into `out` and writes `summary.json`; returns the folder."""
+        log: Callable[[str], None] = print, resume: bool = False, progress: bool = True) -> Path:
+    """Runs the sections into `out`, writes `summary.json`, `index.html` and `report.md`, and
+    returns the folder. `resume` reuses sections finished earlier with the same package version
+    and parameters. Ctrl-C stops after writing a valid partial report, then re-raises."""
+    from .report import write_report
+
     if preset not in PRESETS:
         raise ValueError(f"unknown preset '{preset}'; allowed: {', '.join(PRESETS)}")
     chosen = only or list(SECTIONS)
@@ -358,19 +415,57 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
             raise ValueError(f"unknown section '{s}'; allowed: {', '.join(SECTIONS)}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    cache = out / ".cache"
+    cache.mkdir(exist_ok=True)
     summary = {
         "ldsample": __version__,
         "preset": preset,
         "seed": seed,
-        "machine": {"cpu": platform.processor() or platform.machine(), "python": platform.python_version()},
+        "command": "ldsample reproduce --" + preset + (f" --seed {seed}" if seed != 1 else "") + (f" --only {' '.join(only)}" if only else ""),
+        "machine": _machine(),
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
         "sections": {},
+        "complete": False,
     }
-    for s in chosen:
-        t0 = time.perf_counter()
-        result = SECTIONS[s](out, PRESETS[preset], seed)
-        result["seconds"] = round(time.perf_counter() - t0, 3)
-        summary["sections"][s] = result
-        log(f"[{s}] done in {result['seconds']:.2f} s")
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    bar = None
+    if progress:
+        try:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+            bar = Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                           TimeElapsedColumn(), TimeRemainingColumn(), transient=False)
+        except ImportError:
+            bar = None
+    total = sum(WEIGHTS.get(s, 1) for s in chosen)
+    try:
+        if bar:
+            bar.start()
+            overall = bar.add_task("reproduce", total=total)
+        for s in chosen:
+            key = _cache_key(s, preset, seed)
+            hit = cache / f"{s}-{key}.json"
+            t0 = time.perf_counter()
+            if resume and hit.exists():
+                result = json.loads(hit.read_text())
+                result["resumed"] = True
+            else:
+                if bar:
+                    bar.update(overall, description=f"reproduce: {s}")
+                result = SECTIONS[s](out, PRESETS[preset], seed)
+                result["seconds"] = round(time.perf_counter() - t0, 3)
+                hit.write_text(json.dumps(result, default=float))
+            summary["sections"][s] = json.loads(json.dumps(result, default=float))
+            if bar:
+                bar.advance(overall, WEIGHTS.get(s, 1))
+            log(f"[{s}] {'reused' if result.get('resumed') else 'done'} in {result.get('seconds', 0):.2f} s")
+        summary["complete"] = True
+    except KeyboardInterrupt:
+        summary["interrupted"] = True
+        log("interrupted: writing the partial report")
+        raise
+    finally:
+        if bar:
+            bar.stop()
+        (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
+        write_report(out, summary)
     return out

@@ -1,0 +1,229 @@
+"""The `ldsample reproduce` report: one self-contained `index.html` (images embedded), a
+`report.md` beside it, and the CSV/JSON data the sections wrote. Sections follow the paper;
+each table says how it was made, and where our numbers disagree with the paper's the report
+says so and why that is likely."""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+from pathlib import Path
+from typing import Any, Iterable
+
+SPP = (16, 64, 256)
+
+
+def _fmt(v: Any, digits: int = 4) -> str:
+    if v is None or v == "":
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (int,)) and not isinstance(v, bool):
+        return str(v)
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "-"
+        if v == 0:
+            return "0"
+        a = abs(v)
+        return f"{v:.{digits}g}" if (a < 1e-3 or a >= 1e5) else f"{v:.{digits}g}"
+    return str(v)
+
+
+class Doc:
+    """Builds the HTML and the Markdown side by side."""
+
+    def __init__(self, out: Path):
+        self.out = out
+        self.h: list[str] = []
+        self.m: list[str] = []
+
+    def heading(self, text: str, level: int = 2) -> None:
+        self.h.append(f"<h{level}>{html.escape(text)}</h{level}>")
+        self.m.append(f"\n{'#' * level} {text}\n")
+
+    def para(self, text: str, cls: str = "") -> None:
+        c = f' class="{cls}"' if cls else ""
+        self.h.append(f"<p{c}>{html.escape(text)}</p>")
+        self.m.append(f"\n{text}\n")
+
+    def image(self, rel: str, alt: str, width: str = "100%") -> None:
+        p = self.out / rel
+        if not p.exists():
+            self.para(f"(figure {rel} missing)", "warn")
+            return
+        data = base64.b64encode(p.read_bytes()).decode()
+        self.h.append(f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" style="max-width:{width}">'
+                      f"<figcaption>{html.escape(alt)}</figcaption></figure>")
+        self.m.append(f"\n![{alt}]({rel})\n")
+
+    def table(self, header: list[str], rows: Iterable[list[Any]], caption: str = "") -> None:
+        rows = [list(r) for r in rows]
+        h = ["<table>"]
+        if caption:
+            h.append(f"<caption>{html.escape(caption)}</caption>")
+        h.append("<tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in header) + "</tr>")
+        for r in rows:
+            h.append("<tr>" + "".join(f"<td>{html.escape(_fmt(c))}</td>" for c in r) + "</tr>")
+        h.append("</table>")
+        self.h.append("".join(h))
+        if caption:
+            self.m.append(f"\n*{caption}*\n")
+        self.m.append("\n| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n" +
+                      "".join("| " + " | ".join(_fmt(c) for c in r) + " |\n" for r in rows))
+
+    def html(self, title: str) -> str:
+        css = ("body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
+               "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #ccc;padding:3px 7px;text-align:right}"
+               "th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}caption{text-align:left;font-style:italic;padding:4px 0}"
+               "figure{margin:1em 0}figcaption{font-size:12px;color:#555}.note{background:#fff8e1;padding:6px 10px;border-left:4px solid #f0b400}"
+               ".warn{color:#a00}.meta{color:#555;font-size:13px}")
+        check = ("<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
+                 "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)ok++;}"
+                 "document.body.setAttribute('data-images',ok+'/'+im.length);});</script>")
+        return (f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
+                f"<style>{css}</style></head><body>{''.join(self.h)}{check}</body></html>")
+
+
+def _rows_by(rows: list[dict], key: str = "pattern") -> dict[str, dict[int, dict]]:
+    out: dict[str, dict[int, dict]] = {}
+    for r in rows:
+        out.setdefault(r[key], {})[int(r.get("spp", r.get("n", 0)))] = r
+    return out
+
+
+def _tau_text(tau: dict) -> str:
+    if not tau:
+        return "Rank agreement with the paper: not enough common rows."
+    parts = [f"{spp} spp: " + ", ".join(f"{m} {v:.2f}" for m, v in d.items()) for spp, d in tau.items()]
+    return "Kendall tau between the paper's ranking and ours (1 = same order): " + "; ".join(parts) + "."
+
+
+def write_report(out: Path, summary: dict) -> Path:
+    d = Doc(out)
+    sec = summary.get("sections", {})
+    m = summary.get("machine", {})
+    d.heading("ldsample reproduce: the 1997 study of low-discrepancy pixel sampling, re-measured", 1)
+    d.para(f"Command: {summary.get('command')}; preset {summary.get('preset')}, seed {summary.get('seed')}; "
+           f"ldsample {summary.get('ldsample')}, Python {m.get('python')}, NumPy {m.get('numpy')}; "
+           f"machine: {m.get('cpu')}, {m.get('cores')} cores; {summary.get('date')}.", "meta")
+    if not summary.get("complete"):
+        d.para("This report is partial: the run was interrupted or limited to some sections "
+               f"({', '.join(sec) or 'none'} present).", "warn")
+
+    if "figures" in sec:
+        f = sec["figures"]
+        d.heading("1. Figs. 1-5: the point sets")
+        d.image(f["figure"], "Each generator's points in the unit square (generators across, N down)")
+        sizes = f["sizes"]
+        d.table(["pattern"] + [f"D* at N = {n}" for n in sizes],
+                [[g] + [f["star_discrepancy"][g].get(str(n), f["star_discrepancy"][g].get(n)) for n in sizes] for g in f["generators"]],
+                caption="Exact star discrepancy of each panel (ldsample.discrepancy)")
+
+    if "render" in sec:
+        r = sec["render"]
+        d.heading("2. Tables 1-2: render times")
+        d.para(f"Each image is {r['size']} x {r['size']} pixels (the paper: 512 x 512). The machines differ by decades, so compare "
+               "the times relative to Sobol at the same samples per pixel (ours: wall seconds, all cores; the paper: CPU seconds "
+               "on an HP9000/770).")
+        for scene, title in (("scene", "Table 1: the test scene"), ("zoneplate", "Table 2: the zone plate")):
+            t = r["tables"][scene]
+            by = _rows_by(t["rows"])
+            spps = sorted({int(x["spp"]) for x in t["rows"]})
+            d.table(["pattern", "strategy"] + [f"{s} spp: s (vs Sobol) / paper (vs Sobol)" for s in spps],
+                    [[p, next(iter(v.values()))["strategy"]] + [
+                        (f"{_fmt(v[s]['render_seconds'], 3)} ({_fmt(v[s]['time_vs_sobol'], 3)}) / "
+                         f"{_fmt(v[s]['paper_seconds'])} ({_fmt(v[s]['paper_time_vs_sobol'], 3)})") if s in v else "-"
+                        for s in spps] for p, v in by.items()], caption=f"{title} ({t['csv']})")
+        d.para("Why times disagree: in the paper Sobol (XOR only) and good lattice points were cheapest, GFSR and Hammersley dearest. "
+               "Here every deterministic pattern is generated once and reused (strategy 'same'), so all of them cost the same, "
+               "and the pseudo-random streams are within 2x; what remains is the cost of evaluating the image.", "note")
+
+    if "discrepancy" in sec:
+        t = sec["discrepancy"]
+        d.heading("3. Table 3: per-pixel discrepancy")
+        by = _rows_by(t["rows"])
+        spps = sorted({int(x["spp"]) for x in t["rows"]})
+        d.table(["pattern", "strategy"] + [f"{s} spp: D* / L2* / paper" for s in spps],
+                [[p, next(iter(v.values()))["strategy"]] + [
+                    f"{_fmt(v[s]['star_mean'])} / {_fmt(v[s]['l2-star_mean'])} / {_fmt(v[s]['paper'])}" if s in v else "-"
+                    for s in spps] for p, v in by.items()],
+                caption=f"Mean over {t['pixels']} x {t['pixels']} pixels of the exact star discrepancy and the L2-star discrepancy ({t['csv']})")
+        d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
+        d.para("The paper does not say which discrepancy it computed. Its values are about 0.6 of our L2-star and far below our "
+               "exact D*; by rank order L2-star matches the paper best. Sobol and GFSR lowest, rand() highest holds in both.", "note")
+
+    if "render" in sec:
+        r = sec["render"]
+        d.heading("4. Tables 4-5: RMS error")
+        for scene, title, unit in (("scene", "Table 4: the test scene", "0-1"), ("zoneplate", "Table 5: the zone plate", "0-255")):
+            t = r["tables"][scene]
+            by = _rows_by(t["rows"])
+            spps = sorted({int(x["spp"]) for x in t["rows"]})
+            d.table(["pattern"] + [f"{s} spp: ours / vs jittered-256 / paper" for s in spps],
+                    [[p] + [f"{_fmt(v[s]['rmse'])} / {_fmt(v[s]['rmse_vs_jittered256'])} / {_fmt(v[s]['paper_rmse'])}" if s in v else "-"
+                            for s in spps] for p, v in by.items()],
+                    caption=f"{title}, RMSE on the {unit} scale; reference: {t['reference'].get('method', 'exact')}")
+            d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
+        d.para("Why errors disagree: the paper measured against a jittered render at 256 samples per pixel, which is why its "
+               "jittered row reads 0 at 256 spp and why that reference favours jittered sampling. Our first column uses the exact "
+               "zone plate (Fresnel integrals) and a converged Owen-Sobol scene; the middle column repeats the paper's protocol. "
+               "Our images are smaller than 512^2 in the quick preset, and the paper's per-pixel protocol is inferred.", "note")
+        for scene in ("zoneplate", "scene"):
+            d.image(f"images/{scene}_sobol-owen-scramble_16spp.png", f"{scene}: Owen-scrambled Sobol, 16 spp", "32%")
+            d.image(f"images/{scene}_sobol-owen-scramble_16spp_error.png", f"{scene}: its signed error (blue below, red above)", "32%")
+            d.image(f"images/{scene}_sobol-same_16spp_error.png", f"{scene}: error of one Sobol pattern reused in every pixel", "32%")
+
+    if "lighting" in sec:
+        L = sec["lighting"]
+        d.heading("5. Section 5: 3D sampling with Arvo's spherical-triangle map")
+        d.image(L["figure"], "Figs. 7-12: each generator's points mapped onto a spherical triangle")
+        st = L["lighting"]
+        by = _rows_by(st["rows"], "pattern")
+        ns = sorted({int(x["n"]) for x in st["rows"]})
+        d.table(["pattern"] + [f"N = {n}" for n in ns], [[p] + [v[n]["rmse"] if n in v else None for n in ns] for p, v in by.items()],
+                caption="RMS relative error of the irradiance from a triangle light (exact: Lambert's formula)")
+        v = st["verdict"]
+        for base, name in (("vs_rand", "rand()"), ("vs_random", "random numbers"), ("vs_jittered", "jittered sampling")):
+            b = v[base]
+            rng = ", ".join(f"N = {n}: {_fmt(b['worst'][n] if n in b['worst'] else b['worst'].get(str(n)), 3)}-"
+                            f"{_fmt(b['best'][n] if n in b['best'] else b['best'].get(str(n)), 3)}%" for n in ns)
+            d.para(f"Improvement of the paper's low-discrepancy sets over {name}: {rng}. "
+                   f"The paper's '> 47%' {'holds' if b['holds_for_every_paper_lds_at_every_n'] else 'does not hold'} here.",
+                   "note" if base != "vs_jittered" else "")
+        t6 = L["table6"]
+        d.table(["pattern", "direct s", "table s (K=16)", "speed-up", "RMSE direct", "RMSE K=1", "RMSE K=16", "RMSE K=256"],
+                [[r["pattern"], r["direct_seconds"], r["table16_seconds"], r["speedup_table16"], r["direct_rmse_255"],
+                  r["table1_rmse_255"], r["table16_rmse_255"], r["table256_rmse_255"]] for r in t6],
+                caption="Table 6: lookup tables against direct generation (zone plate, 64 spp, RMSE on 0-255)")
+        d.para("The paper found tables 4.8x faster for GFSR. On today's CPUs the GFSR recurrence is one XOR per word, so a table "
+               "gains little for streams; it gains most where a point set would be rebuilt per pixel. K = 1 repeats one pattern "
+               "and shows its structure in the error; K = 16 or more removes it.", "note")
+        for k in (1, 16, 256):
+            d.image(f"images/zoneplate_gfsr_table{k}_error.png", f"GFSR lookup table, K = {k}: signed error", "32%")
+        if "soft_shadows" in L:
+            ss = L["soft_shadows"]
+            by = _rows_by(ss["rows"])
+            d.table(["pattern", "16 spp", "256 spp"], [[p, v.get(16, {}).get("rmse"), v.get(256, {}).get("rmse")] for p, v in by.items()],
+                    caption=f"Soft shadows ({ss['size']}^2): pixel position and light sample through the pixel sampler, RMSE")
+            d.image("images/light_reference.png", "Soft-shadow reference", "32%")
+
+    if "convergence" in sec or "spectra" in sec:
+        d.heading("6. Beyond the paper")
+    if "convergence" in sec:
+        c = sec["convergence"]
+        for key, rel in c["figures"].items():
+            d.image(rel, f"Convergence: {key}", "49%")
+        d.table(["case", "fitted slope of log RMSE against log spp"], [[k, v] for k, v in c["slopes"].items()])
+    if "spectra" in sec:
+        sp = sec["spectra"]
+        for label, rel in sp["figures"].items():
+            d.image(rel, f"Spectrum: {label}")
+        d.table(["pattern", "low-frequency power", "mean anisotropy (dB)"],
+                [[k, v["low_frequency_power"], v["mean_anisotropy_db"]] for k, v in sp["stats"].items()],
+                caption=f"Periodograms of N = {sp['n']} points averaged over {sp['realizations']} realizations")
+
+    (out / "index.html").write_text(d.html("ldsample reproduce"))
+    (out / "report.md").write_text("".join(d.m))
+    return out / "index.html"

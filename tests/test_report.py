@@ -1,0 +1,99 @@
+"""`ldsample reproduce`: the report end to end, and a real headless browser loading it."""
+
+import csv
+import functools
+import http.server
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import threading
+
+import pytest
+
+from ldsample import reproduce
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    reproduce.run(out, preset="tiny", log=lambda s: None, progress=False)
+    return out
+
+
+def test_every_section_is_present_and_finite(report):
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["complete"] and set(summary["sections"]) == set(reproduce.SECTIONS)
+    page = (report / "index.html").read_text()
+    for heading in ("1. Figs. 1-5", "2. Tables 1-2", "3. Table 3", "4. Tables 4-5", "5. Section 5", "6. Beyond the paper"):
+        assert heading in page, heading
+    assert "missing" not in page
+    md = (report / "report.md").read_text()
+    assert "Table 6" in md and "](figures/point_sets.png)" in md
+    for f in (report / "data").glob("*.csv"):
+        rows = list(csv.DictReader(open(f)))
+        assert rows, f
+        for r in rows:
+            for k, v in r.items():
+                if v not in ("", None) and re.fullmatch(r"-?[0-9.eE+-]+", v):
+                    assert math.isfinite(float(v)), (f.name, k, v)
+    for s in summary["sections"].values():
+        assert s["seconds"] >= 0
+
+
+def test_resume_reuses_finished_sections(report):
+    t = reproduce.run(report, preset="tiny", log=lambda s: None, progress=False, resume=True)
+    summary = json.loads((t / "summary.json").read_text())
+    assert all(s.get("resumed") for s in summary["sections"].values())
+
+
+def test_interrupt_leaves_a_valid_partial_report(tmp_path, monkeypatch):
+    def boom(out, preset, seed):
+        raise KeyboardInterrupt
+
+    monkeypatch.setitem(reproduce.SECTIONS, "render", boom)
+    with pytest.raises(KeyboardInterrupt):
+        reproduce.run(tmp_path, preset="tiny", log=lambda s: None, progress=False, only=["figures", "render"])
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary.get("interrupted") and "figures" in summary["sections"]
+    assert "partial" in (tmp_path / "index.html").read_text()
+
+
+def _chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        p = shutil.which(name)
+        if p:
+            return p
+    return None
+
+
+def test_report_loads_in_a_real_browser(report, tmp_path):
+    browser = _chromium()
+    if browser is None:
+        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
+            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
+        pytest.skip("no chromium on this machine")
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(report))
+    handler.log_message = lambda *a, **k: None
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{server.server_address[1]}/index.html"
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+             "--enable-logging=stderr", "--v=0", "--virtual-time-budget=10000"]
+    try:
+        dom = subprocess.run([browser, *flags, "--dump-dom", url], capture_output=True, text=True, timeout=120)
+        shot = tmp_path / "report.png"
+        subprocess.run([browser, *flags, "--window-size=1280,2000", f"--screenshot={shot}", url],
+                       capture_output=True, text=True, timeout=120)
+    finally:
+        server.shutdown()
+    m = re.search(r'data-images="(\d+)/(\d+)"', dom.stdout)
+    assert m, dom.stdout[:500] + dom.stderr[-2000:]
+    loaded, total = int(m.group(1)), int(m.group(2))
+    assert total > 5 and loaded == total, f"{loaded} of {total} images loaded"
+    console = [ln for ln in dom.stderr.splitlines() if "CONSOLE" in ln or "Uncaught" in ln]
+    assert not console, console
+    assert shot.exists() and shot.stat().st_size > 10000
