@@ -57,7 +57,7 @@ class Preset:
 PRESETS = {
     "tiny": Preset("tiny", (16,), 4, (16, 64), 16, 64, 2, 16, 2, 20, 4),
     "quick": Preset("quick", (16, 64), 32, (16, 64, 256), 256, 1024, 4, 256, 4, 300, 32),
-    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256), 512, 4096, 4, 4096, 16, 1000, 64),
+    "full": Preset("full", (16, 64, 256), 256, (16, 64, 256), 512, 4096, 4, 4096, 8, 1000, 64),
 }
 
 # SEED.md Tables 1, 2 (CPU seconds on the HP9000/770) and 4, 5 (RMS error; Table 5 reads as
@@ -247,7 +247,7 @@ def section_convergence(out: Path, preset: Preset, seed: int) -> dict:
     from .plot import plot_convergence
     from .rendering import convergence, reference
 
-    size = max(16, preset.image // 2)
+    size = max(16, min(128, preset.image // 2))
     spps = [1 << k for k in range(0, preset.conv_max.bit_length())]
     squares = [s for s in spps if round(s**0.5) ** 2 == s]
     runs = [("sobol", "scramble", "owen", spps), ("random", "stream", "none", spps), ("jittered", "scramble", "none", squares),
