@@ -373,6 +373,31 @@ def section_spectra(out: Path, preset: Preset, seed: int) -> dict:
 
 SECTIONS["spectra"] = section_spectra
 
+def _headline(name: str, r: dict) -> str:
+    """The one-line summary printed when a section finishes."""
+    try:
+        if name == "figures":
+            return f"{len(r['generators'])} generators at N = {', '.join(map(str, r['sizes']))}"
+        if name == "discrepancy":
+            t = r.get("kendall_tau_vs_paper", {})
+            last = t[max(t, key=lambda k: int(k))] if t else {}
+            return f"{len(r['rows'])} cells; rank agreement with the paper (tau, largest spp): {', '.join(f'{k} {v:.2f}' for k, v in last.items())}"
+        if name == "render":
+            z = [x for x in r["tables"]["zoneplate"]["rows"] if x["pattern"].startswith("Sobol, Owen")]
+            return f"{sum(len(t['rows']) for t in r['tables'].values())} renders; zone plate Owen-Sobol RMSE (0-255) {z[-1]['rmse']:.3g} at {z[-1]['spp']} spp"
+        if name == "convergence":
+            sl = r["slopes"]
+            return "slopes: " + ", ".join(f"{k} {v:.2f}" for k, v in list(sl.items())[:3]) + ", ..."
+        if name == "lighting":
+            v = r["lighting"]["verdict"]["vs_random"]
+            return f"'> 47%' against random numbers {'holds' if v['holds_for_every_paper_lds_at_every_n'] else 'does not hold'} for every paper generator and N"
+        if name == "spectra":
+            return f"{len(r['figures'])} spectra of N = {r['n']} points"
+    except (KeyError, ValueError, IndexError, TypeError):
+        pass
+    return "done"
+
+
 # Rough seconds per section on this 2-core machine (quick preset), for the progress bar's ETA.
 WEIGHTS = {"figures": 1, "discrepancy": 1, "render": 9, "convergence": 8, "lighting": 11, "spectra": 2}
 
@@ -457,7 +482,7 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
             summary["sections"][s] = json.loads(json.dumps(result, default=float))
             if bar:
                 bar.advance(overall, WEIGHTS.get(s, 1))
-            log(f"[{s}] {'reused' if result.get('resumed') else 'done'} in {result.get('seconds', 0):.2f} s")
+            log(f"[{s}] {'reused' if result.get('resumed') else 'done'} in {result.get('seconds', 0):.2f} s: {_headline(s, summary['sections'][s])}")
         summary["complete"] = True
     except KeyboardInterrupt:
         summary["interrupted"] = True
