@@ -108,6 +108,13 @@ def write_report(out: Path, summary: dict) -> Path:
     d.para(f"Command: {summary.get('command')}; preset {summary.get('preset')}, seed {summary.get('seed')}; "
            f"ldsample {summary.get('ldsample')}, Python {m.get('python')}, NumPy {m.get('numpy')}; "
            f"machine: {m.get('cpu')}, {m.get('cores')} cores; {summary.get('date')}.", "meta")
+    meta = (f"Made by `{summary.get('command')}` (preset {summary.get('preset')}, seed {summary.get('seed')}) with ldsample "
+            f"{summary.get('ldsample')} on {m.get('cpu')}, {m.get('cores')} cores, {summary.get('date')}.")
+
+    def section_meta(name: str) -> None:
+        t = sec.get(name, {}).get("seconds")
+        d.para(meta + (f" Section time: {t:.1f} s." if isinstance(t, (int, float)) else ""), "meta")
+
     if not summary.get("complete"):
         d.para("This report is partial: the run was interrupted or limited to some sections "
                f"({', '.join(sec) or 'none'} present).", "warn")
@@ -115,6 +122,7 @@ def write_report(out: Path, summary: dict) -> Path:
     if "figures" in sec:
         f = sec["figures"]
         d.heading("1. Figs. 1-5: the point sets")
+        section_meta("figures")
         d.image(f["figure"], "Each generator's points in the unit square (generators across, N down)")
         sizes = f["sizes"]
         d.table(["pattern"] + [f"D* at N = {n}" for n in sizes],
@@ -124,6 +132,7 @@ def write_report(out: Path, summary: dict) -> Path:
     if "render" in sec:
         r = sec["render"]
         d.heading("2. Tables 1-2: render times")
+        section_meta("render")
         d.para(f"Each image is {r['size']} x {r['size']} pixels (the paper: 512 x 512). The machines differ by decades, so compare "
                "the times relative to Sobol at the same samples per pixel (ours: wall seconds, all cores; the paper: CPU seconds "
                "on an HP9000/770).")
@@ -143,6 +152,7 @@ def write_report(out: Path, summary: dict) -> Path:
     if "discrepancy" in sec:
         t = sec["discrepancy"]
         d.heading("3. Table 3: per-pixel discrepancy")
+        section_meta("discrepancy")
         by = _rows_by(t["rows"])
         spps = sorted({int(x["spp"]) for x in t["rows"]})
         d.table(["pattern", "strategy"] + [f"{s} spp: D* / L2* / paper" for s in spps],
@@ -157,6 +167,7 @@ def write_report(out: Path, summary: dict) -> Path:
     if "render" in sec:
         r = sec["render"]
         d.heading("4. Tables 4-5: RMS error")
+        section_meta("render")
         for scene, title, unit in (("scene", "Table 4: the test scene", "0-1"), ("zoneplate", "Table 5: the zone plate", "0-255")):
             t = r["tables"][scene]
             by = _rows_by(t["rows"])
@@ -178,6 +189,7 @@ def write_report(out: Path, summary: dict) -> Path:
     if "lighting" in sec:
         L = sec["lighting"]
         d.heading("5. Section 5: 3D sampling with Arvo's spherical-triangle map")
+        section_meta("lighting")
         d.image(L["figure"], "Figs. 7-12: each generator's points mapped onto a spherical triangle")
         st = L["lighting"]
         by = _rows_by(st["rows"], "pattern")
@@ -211,6 +223,7 @@ def write_report(out: Path, summary: dict) -> Path:
 
     if "convergence" in sec or "spectra" in sec:
         d.heading("6. Beyond the paper")
+        section_meta("convergence")
     if "convergence" in sec:
         c = sec["convergence"]
         for key, rel in c["figures"].items():
