@@ -17,8 +17,9 @@ pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
+/// a + b as (sum, error) when |a| >= |b| (Dekker's fast two-sum).
 #[inline(always)]
-fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
+pub fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     (s, b - (s - a))
 }

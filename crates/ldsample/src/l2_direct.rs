@@ -7,18 +7,7 @@
 use crate::dd::DD;
 use crate::l2::L2Kind;
 
-#[inline(always)]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-#[inline(always)]
-fn qts(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    (s, b - (s - a))
-}
+use crate::dd::{quick_two_sum as qts, two_prod, two_sum};
 
 #[inline(always)]
 fn dd_add(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
@@ -30,8 +19,7 @@ fn dd_add(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
 
 #[inline(always)]
 fn dd_mul(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
-    let p = ah * bh;
-    let e = ah.mul_add(bh, -p);
+    let (p, e) = two_prod(ah, bh);
     qts(p, e + (ah * bl + al * bh))
 }
 

@@ -162,6 +162,20 @@ fn p2_table(n: u64) -> Vec<f64> {
         .collect()
 }
 
+/// sum_k a[k] w[k z mod N], stepping the residue by one addition per term (the inner loop of
+/// every P_2 search).
+fn weighted_sum(a: &[f64], w: &[f64], z: u64, n: u64) -> f64 {
+    let (mut r, mut s) = (0u64, 0.0f64);
+    for ak in a {
+        s += ak * w[r as usize];
+        r += z;
+        if r >= n {
+            r -= n;
+        }
+    }
+    s
+}
+
 /// P_2 of a generating vector (Kahan-compensated sum).
 pub fn p2(n: u64, z: &[u64]) -> f64 {
     let w = p2_table(n);
@@ -284,15 +298,7 @@ pub fn search_2d(n: u64, criterion: Criterion, keep: usize, progress: &(dyn Fn(u
             cands
                 .par_iter()
                 .map(|&g| {
-                    let mut r = 0u64;
-                    let mut s = 0.0f64;
-                    for wk in &w {
-                        s += wk * w[r as usize];
-                        r += g;
-                        if r >= n {
-                            r -= n;
-                        }
-                    }
+                    let s = weighted_sum(&w, &w, g, n);
                     let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                     if k % 1024 == 0 || k == total {
                         progress(k, total);
@@ -459,18 +465,7 @@ pub fn search_cbc(n: u64, d: usize) -> Result<Scored> {
         for _ in 1..d {
             let best = cands
                 .par_iter()
-                .map(|&c| {
-                    let mut r = 0u64;
-                    let mut s = 0.0;
-                    for p in &prod {
-                        s += p * w[r as usize];
-                        r += c;
-                        if r >= n {
-                            r -= n;
-                        }
-                    }
-                    (c, s)
-                })
+                .map(|&c| (c, weighted_sum(&prod, &w, c, n)))
                 .reduce(|| (u64::MAX, f64::INFINITY), |a, b| if b.1 < a.1 || (b.1 == a.1 && b.0 < a.0) { b } else { a });
             z.push(best.0);
             for (k, p) in prod.iter_mut().enumerate() {
