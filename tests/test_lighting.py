@@ -43,3 +43,10 @@ def test_table_strategy():
     assert not np.array_equal(xor, same)
     with pytest.raises(ValueError, match="tables"):
         ldsample.render("zoneplate", "gfsr", 16, tables=0, **kw)
+
+
+def test_study_input_checks():
+    with pytest.raises(ValueError, match="configs"):
+        ldsample.lighting_study(configs=0)
+    with pytest.raises(ValueError, match="N"):
+        ldsample.lighting_study(ns=[0], configs=2, image=0)

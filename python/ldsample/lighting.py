@@ -88,8 +88,14 @@ def lighting_study(
     the paper's protocol), plus an image study: a ground plane lit by one triangle light, every
     pixel of an image x image grid a shading point. Improvements in percent against rand(),
     random and jittered; the verdict on the paper's "> 47%"."""
+    from ._api import check_int
+
     gens = generators or PAPER_GENERATORS
-    ns = ns or [16, 64, 256, 1024]
+    ns = [check_int(n, "N", 1) for n in (ns or [16, 64, 256, 1024])]
+    configs = check_int(configs, "configs", 1)
+    image = check_int(image, "image", 0)
+    if not ns:
+        raise ValueError("lighting_study needs at least one N")
     cfgs = configurations(configs, seed)
     rows = []
     for label, name, scr in gens:
