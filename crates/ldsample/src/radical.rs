@@ -179,15 +179,20 @@ impl LowTable {
             size *= b;
             k += 1;
         }
+        // each digit position's b values once (a permutation costs a shuffle), then every entry
+        // as a sum of looked-up digit values
+        let digit_value: Vec<Vec<u64>> = (0..k)
+            .map(|i| (0..base.b).map(|dgt| perm.map_or(dgt, |p| p.apply(i, dgt, base.b)) as u64 * base.weights[i]).collect())
+            .collect();
         let t = (0..size)
             .map(|a| {
                 let mut rest = a;
-                (0..k)
-                    .map(|i| {
-                        let dgt = (rest % b) as u32;
+                digit_value
+                    .iter()
+                    .map(|dv| {
+                        let dgt = (rest % b) as usize;
                         rest /= b;
-                        let v = perm.map_or(dgt, |p| p.apply(i, dgt, base.b));
-                        v as u64 * base.weights[i]
+                        dv[dgt]
                     })
                     .sum()
             })
