@@ -267,28 +267,40 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
             (false, false) => va + dc * inv_n,
         }
     };
-    let mut cands: Vec<(f64, usize)> = Vec::new();
-    for win in sample.windows(2) {
-        let (a, b) = (win[0], win[1]);
-        let (va, vb) = (value[a].as_ref().unwrap().0, value[b].as_ref().unwrap().0);
-        for i in a + 1..b {
-            let ub = bound(a, va, i, true).min(bound(b, vb, i, false));
-            if ub > best.0 {
-                cands.push((ub, i));
+    // Sweep the stop of highest bound, re-deriving every bound from its nearest exact
+    // neighbours after each batch: evaluations cluster where the maximum can still be.
+    let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
+    let mut ub = vec![f64::INFINITY; l];
+    loop {
+        let mut prev: Option<usize> = None;
+        for i in 0..l {
+            match &value[i] {
+                Some(_) => prev = Some(i),
+                None => ub[i] = prev.map_or(f64::INFINITY, |a| bound(a, value[a].as_ref().unwrap().0, i, true)),
             }
         }
-    }
-    cands.sort_by(|p, q| q.0.total_cmp(&p.0).then(p.1.cmp(&q.1)));
-    let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
-    let mut k = 0;
-    while k < cands.len() && cands[k].0 > best.0 {
-        let end = (k + batch).min(cands.len());
-        let idx: Vec<usize> = cands[k..end].iter().filter(|c| c.0 > best.0).map(|c| c.1).collect();
+        let mut next: Option<usize> = None;
+        for i in (0..l).rev() {
+            match &value[i] {
+                Some(_) => next = Some(i),
+                None => {
+                    if let Some(b) = next {
+                        ub[i] = ub[i].min(bound(b, value[b].as_ref().unwrap().0, i, false));
+                    }
+                }
+            }
+        }
+        let mut cands: Vec<(f64, usize)> = (0..l).filter(|&i| value[i].is_none() && ub[i] > best.0).map(|i| (ub[i], i)).collect();
+        if cands.is_empty() {
+            break;
+        }
+        let take = batch.min(cands.len());
+        cands.select_nth_unstable_by(take - 1, |p, q| q.0.total_cmp(&p.0).then(p.1.cmp(&q.1)));
+        let idx: Vec<usize> = cands[..take].iter().map(|c| c.1).collect();
         for (&i, v) in idx.iter().zip(run(&idx)) {
             value[i] = Some(v);
         }
         best = best_of(&value);
-        k = end;
     }
     best
 }
@@ -501,6 +513,43 @@ pub(crate) mod tests {
             assert!((star_exact(&x, d).unwrap().value - brute_nd(&x, d)).abs() < 1e-15);
         }
         assert!(star_exact(&vec![0.5; 6 * 100_000], 6).unwrap_err().message().contains("star-bound"));
+    }
+
+    /// The d >= 3 recursion without any pruning: every stop swept.
+    fn unpruned(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool) -> f64 {
+        if d == 2 {
+            let (pts, ys) = crate::star2d_blocked::prepare(x);
+            return crate::star2d_blocked::sweep_2d(&pts, &ys, inv_n, w, closed).0;
+        }
+        let mut zs: Vec<f64> = x.chunks(d).map(|p| p[d - 1]).chain([1.0]).collect();
+        zs.sort_by(f64::total_cmp);
+        zs.dedup();
+        zs.iter()
+            .map(|&z| {
+                let sub: Vec<f64> = x.chunks(d).filter(|p| if closed { p[d - 1] <= z } else { p[d - 1] < z }).flat_map(|p| p[..d - 1].to_vec()).collect();
+                unpruned(&sub, d - 1, inv_n, w * z, closed)
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    #[test]
+    fn pruned_sweep_equals_the_full_sweep() {
+        let mut g = crate::rng::Pcg64::new(77, 0);
+        for (trial, (n, d)) in [(300usize, 3usize), (500, 3), (256, 3), (60, 4), (90, 4)].into_iter().enumerate() {
+            let x: Vec<f64> = match trial {
+                2 => {
+                    // a low-discrepancy set, whose stops all lie near the maximum
+                    let gen = crate::generator::Generator::new("sobol", 3, "owen", Some(5), None, &Default::default()).unwrap();
+                    let mut b = vec![0.0; n * d];
+                    gen.fill(0, crate::generator::Output::F64(&mut b)).unwrap();
+                    b
+                }
+                _ => (0..n * d).map(|_| if trial % 2 == 0 { g.next_f64() } else { g.below(33) as f64 / 32.0 }).collect(),
+            };
+            let inv_n = 1.0 / n as f64;
+            let want = unpruned(&x, d, inv_n, 1.0, true).max(unpruned(&x, d, inv_n, 1.0, false)).max(0.0);
+            assert_eq!(star_exact(&x, d).unwrap().value, want, "trial {trial}");
+        }
     }
 
     #[test]
