@@ -245,7 +245,7 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     // points added over N one way and by w times the z step the other way), so only stops
     // whose bound beats the best value found need their own sweep.
     let l = stops.len();
-    let r = ((l as f64).sqrt() as usize).max(1);
+    let r = ((l as f64).sqrt() as usize / 4).max(1);
     let sample: Vec<usize> = (0..l).step_by(r).chain(std::iter::once(l - 1)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     let mut value: Vec<Option<(f64, Vec<f64>)>> = vec![None; l];
     for (&i, v) in sample.iter().zip(run(&sample)) {
