@@ -6,6 +6,18 @@
 
 use crate::error::{Error, Result};
 
+/// Inserts the y's of the points sharing x = pts[k].0 into the sorted `ys`; returns the next k.
+fn add_column(pts: &[(f64, f64)], mut k: usize, ys: &mut Vec<f64>) -> usize {
+    let b = pts[k].0;
+    while k < pts.len() && pts[k].0 == b {
+        let y = pts[k].1;
+        let at = ys.partition_point(|&v| v <= y);
+        ys.insert(at, y);
+        k += 1;
+    }
+    k
+}
+
 /// (value, box [a, b] x [c, e], closed?) with box = [a, b, c, e].
 pub fn extreme_2d(xy: &[f64]) -> Result<(f64, [f64; 4], bool)> {
     use rayon::prelude::*;
@@ -28,12 +40,7 @@ pub fn extreme_2d(xy: &[f64]) -> Result<(f64, [f64; 4], bool)> {
             let mut k = start;
             while k < n {
                 let b = pts[k].0;
-                while k < n && pts[k].0 == b {
-                    let y = pts[k].1;
-                    let at = ys.partition_point(|&v| v <= y);
-                    ys.insert(at, y);
-                    k += 1;
-                }
+                k = add_column(&pts, k, &mut ys);
                 let w = b - a;
                 // max over i <= j of (j - i + 1)/N - w (y_j - y_i)
                 let (mut min_b, mut arg) = (f64::INFINITY, 0.0);
@@ -86,13 +93,7 @@ pub fn extreme_2d(xy: &[f64]) -> Result<(f64, [f64; 4], bool)> {
                 if k >= n {
                     break;
                 }
-                let b = pts[k].0;
-                while k < n && pts[k].0 == b {
-                    let y = pts[k].1;
-                    let at = ys.partition_point(|&v| v <= y);
-                    ys.insert(at, y);
-                    k += 1;
-                }
+                k = add_column(&pts, k, &mut ys);
             }
             best
         })
