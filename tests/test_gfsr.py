@@ -94,7 +94,7 @@ def test_gfsr_set_presets(n):
     p = ldsample.points("gfsr-set", n, 2)
     assert len(np.unique(p, axis=0)) == n
     assert (p * n == np.floor(p * n)).all()  # on the 2^-m grid
-    exact = _core.star_discrepancy_exact(p)[0]
+    exact = ldsample.discrepancy(p)
     assert exact == pytest.approx(NOTES_STAR[n], abs=5e-6)
     if n <= 64:
         assert exact == pytest.approx(brute_star(p), abs=1e-15)
@@ -107,7 +107,7 @@ def test_gfsr_set_presets(n):
 
 def test_gfsr_set_parameters():
     tw = ldsample.points("gfsr-set", 64, 2, poly=0b1100111, decimation=22)
-    assert _core.star_discrepancy_exact(tw)[0] == pytest.approx(0.04297, abs=5e-6)
+    assert ldsample.discrepancy(tw) == pytest.approx(0.04297, abs=5e-6)
     with pytest.raises(ValueError, match="search gfsr -n 128"):
         ldsample.points("gfsr-set", 128, 2)
     with pytest.raises(ValueError, match="power of two"):

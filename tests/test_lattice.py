@@ -21,7 +21,7 @@ def test_default_is_the_p2_optimum_and_criteria_differ():
         assert np.array_equal(ldsample.points("lattice", n, 2), ldsample.points("lattice", n, 2, g=best))
     star = ldsample.search_lattice(64, "star", keep=2)
     assert [r["g"] for r in star] == [29, 53]
-    assert star[0]["value"] == pytest.approx(_core.star_discrepancy_exact(ldsample.points("lattice", 64, 2, g=29))[0])
+    assert star[0]["value"] == pytest.approx(ldsample.discrepancy(ldsample.points("lattice", 64, 2, g=29)))
     assert ldsample.search_lattice(64, "zaremba", keep=1)[0]["value"] == 19
     assert ldsample.search_lattice(16, "distance", keep=1)[0]["g"] == 3
 

@@ -165,14 +165,14 @@ def section_discrepancy(out: Path, preset: Preset, seed: int) -> dict:
 
 def section_figures(out: Path, preset: Preset, seed: int) -> dict:
     """Figs. 1-5: each generator's 2D points at the preset's sizes."""
-    from ._core import star_discrepancy_exact
+    from .metrics import discrepancy
 
     rows = []
     star: dict[str, dict[int, float]] = {}
     for label, name, scramble, params in FIGURE_GENERATORS:
         sets = {n: points(name, n, 2, scramble=scramble, seed=seed, **params) for n in preset.figure_sizes}
         rows.append((label, sets))
-        star[label] = {n: star_discrepancy_exact(p)[0] for n, p in sets.items()}
+        star[label] = {n: discrepancy(p) for n, p in sets.items()}
     png = plot_point_sets(rows, out / "figures" / "point_sets.png", title="Point sets in the unit square (paper Figs. 1-5)")
     return {
         "figure": str(png.relative_to(out)),

@@ -338,22 +338,6 @@ fn polygon_irradiance(dirs: Vec<[f64; 3]>, normal: [f64; 3], radiance: f64) -> f
     ldsample::warps::polygon_irradiance(&dirs, normal, radiance)
 }
 
-/// Exact star discrepancy of (n, 1) or (n, 2) points: (value, corner, closed box?).
-#[pyfunction]
-fn star_discrepancy_exact(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<(f64, Vec<f64>, bool)> {
-    let a = x.as_array();
-    let d = a.ncols();
-    let flat: Vec<f64> = a.iter().copied().collect();
-    let r = py
-        .allow_threads(|| match d {
-            1 => ldsample::discrepancy::star_1d(&flat),
-            2 => ldsample::discrepancy::star_2d(&flat),
-            _ => Err(Error::invalid(format!("exact star discrepancy here is for d = 1, 2; got d = {d}"))),
-        })
-        .map_err(to_py)?;
-    Ok((r.value, r.corner[..d].to_vec(), r.closed))
-}
-
 /// Every generator: name, kind, doc, randomizations, params, integer output, max_dim.
 #[pyfunction]
 fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
@@ -388,7 +372,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(max_output_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(search_lattice, m)?)?;
     m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
-    m.add_function(wrap_pyfunction!(star_discrepancy_exact, m)?)?;
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(pixel_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(periodogram, m)?)?;

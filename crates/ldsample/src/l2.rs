@@ -15,7 +15,7 @@
 //! pair sum costs O(N log N): with the points sorted by x, K in each coordinate is a polynomial
 //! in the other point's moments (1, u, u^2, a) whose coefficients depend on the order, so a
 //! Fenwick tree over y-ranks of moment products gives each point's sum over its predecessors.
-//! Other d use the direct O(N^2 d) sum, in parallel, with rows summed in a fixed order.
+//! Other d use the direct O(N^2 d) sum (`l2_direct`), in parallel, rows summed in a fixed order.
 
 use crate::dd::DD;
 use crate::error::{Error, Result};
@@ -164,36 +164,6 @@ pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     Ok(d2.to_f64())
 }
 
-/// sum_{i,j} prod_k K directly: diagonal + 2 sum_{j < i}.
-pub fn pair_sum_direct(x: &[f64], d: usize, kind: L2Kind) -> Result<DD> {
-    use rayon::prelude::*;
-    let n = x.len() / d;
-    let work = n as u128 * n as u128 * d as u128 / 2;
-    if work > 400_000_000_000 {
-        return Err(Error::too_large(format!(
-            "L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms (the fast O(n log n) path is for d = 2)"
-        )));
-    }
-    let rows: Vec<DD> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let pi = &x[i * d..(i + 1) * d];
-            let mut s = DD::ZERO;
-            for j in 0..i {
-                let pj = &x[j * d..(j + 1) * d];
-                let mut t = DD::ONE;
-                for k in 0..d {
-                    t = t * kind.k(pi[k], pj[k]);
-                }
-                s = s + t;
-            }
-            let diag = pi.iter().fold(DD::ONE, |t, &v| t * kind.k(v, v));
-            s.scale(2.0) + diag
-        })
-        .collect();
-    Ok(rows.into_iter().fold(DD::ZERO, |a, b| a + b))
-}
-
 /// Warnock's pair sum in 2D in O(N log N) (Heinrich 1996): with the points sorted by x, point
 /// i and an earlier j contribute (1 - x_i)(1 - y_i) if y_j <= y_i and (1 - x_i)(1 - y_j)
 /// otherwise, so a count Fenwick tree and a double-double one of (1 - y_j) over y-ranks suffice.
@@ -297,6 +267,21 @@ fn pair_sum_2d(x: &[f64], kind: L2Kind) -> DD {
 mod tests {
     use super::*;
 
+    /// The plain O(N^2 d) double-double sum: diagonal + 2 sum_{j < i} (the test oracle).
+    fn pair_sum_direct(x: &[f64], d: usize, kind: L2Kind) -> DD {
+        let n = x.len() / d;
+        let mut s = DD::ZERO;
+        for i in 0..n {
+            let pi = &x[i * d..(i + 1) * d];
+            for j in 0..i {
+                let pj = &x[j * d..(j + 1) * d];
+                s = s + pi.iter().zip(pj).fold(DD::ONE, |t, (&u, &v)| t * kind.k(u, v)).scale(2.0);
+            }
+            s = s + pi.iter().fold(DD::ONE, |t, &v| t * kind.k(v, v));
+        }
+        s
+    }
+
     fn naive(x: &[f64], d: usize, kind: L2Kind) -> f64 {
         let n = x.len() / d;
         let c0 = kind.c0(d).to_f64();
@@ -318,7 +303,7 @@ mod tests {
                 let x: Vec<f64> = (0..2 * n).map(|i| if i % 7 == 0 { 0.5 } else { (g.below(64) as f64) / 64.0 }).collect();
                 let fast = if kind == L2Kind::Star { pair_sum_star_2d(&x) } else { pair_sum_2d(&x, kind) };
                 assert!(((pair_sum_2d(&x, kind) - fast).to_f64() / fast.to_f64()).abs() < 1e-28);
-                let direct = pair_sum_direct(&x, 2, kind).unwrap();
+                let direct = pair_sum_direct(&x, 2, kind);
                 let lanes = crate::l2_direct::pair_sum(&x, 2, kind);
                 assert!(((lanes - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} lanes");
                 assert!(((fast - direct).to_f64() / direct.to_f64()).abs() < 1e-28, "{kind:?} n={n}");
