@@ -1,7 +1,7 @@
 //! Thin PyO3 bindings: NumPy out, core errors as Python exceptions. No logic lives here.
 
-use ldsample::generator::{catalogue as core_catalogue, Generator as CoreGenerator, Output, Params, Value};
-use ldsample::parallel::with_workers;
+use ldsample::registry::{catalogue as core_catalogue, Generator as CoreGenerator, Output, Params, Value};
+use ldsample::runtime::with_workers;
 use ldsample::Error;
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
@@ -83,11 +83,11 @@ impl Generator {
             "float32" | "uint32" => 4,
             other => return Err(PyValueError::new_err(format!("unknown dtype '{other}'; allowed: float64, float32, uint32, uint64"))),
         };
-        let len = ldsample::limits::check_output(n, d as u64, elem).map_err(to_py)?;
+        let len = ldsample::runtime::check_output(n, d as u64, elem).map_err(to_py)?;
         let shape = [n as usize, d];
         macro_rules! run {
             ($t:ty, $variant:ident) => {{
-                let mut buf: Vec<$t> = ldsample::alloc::zeroed(len);
+                let mut buf: Vec<$t> = ldsample::runtime::zeroed(len);
                 let g = &self.inner;
                 py.allow_threads(|| with_workers(workers, || g.fill(start, Output::$variant(&mut buf))))
                     .map_err(to_py)?
@@ -131,11 +131,11 @@ fn progress_fn(cb: Option<PyObject>) -> impl Fn(usize, usize) + Sync {
 #[pyfunction]
 #[pyo3(signature = (n, criterion="p2", d=2, keep=10, method=None, progress=None))]
 fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize, method: Option<&str>, progress: Option<PyObject>) -> PyResult<Vec<(Vec<u64>, f64)>> {
-    use ldsample::lattice::{search_2d, search_cbc, search_korobov, Criterion};
+    use ldsample::search::lattice::{search_2d, search_cbc, search_korobov, Criterion};
     let c = Criterion::parse(criterion).map_err(to_py)?;
     let method = method.map(str::to_string);
     let prog = progress_fn(progress);
-    let r = py.allow_threads(move || -> ldsample::Result<Vec<ldsample::lattice::Scored>> {
+    let r = py.allow_threads(move || -> ldsample::Result<Vec<ldsample::search::lattice::Scored>> {
         match (d, method.as_deref()) {
             (2, None) | (2, Some("exhaustive")) => search_2d(n, c, keep, &prog),
             (_, m) if c != Criterion::P2 => Err(Error::invalid(format!(
@@ -156,7 +156,8 @@ fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize
 #[pyfunction]
 #[pyo3(signature = (m, mode="gfsr", bits=None, keep=10, progress=None))]
 fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: usize, progress: Option<PyObject>) -> PyResult<Vec<(u64, &'static str, u64, f64)>> {
-    use ldsample::gfsr_set::{search, Mode, SearchMode};
+    use ldsample::search::gfsr::{search, SearchMode};
+    use ldsample::seq::gfsr_set::Mode;
     let sm = match mode {
         "gfsr" => SearchMode::Gfsr,
         "tausworthe" => SearchMode::Tausworthe,
@@ -188,7 +189,7 @@ fn discrepancy(
     let flat: Vec<f64> = a.iter().copied().collect();
     let method = method.to_string();
     let r = py
-        .allow_threads(move || with_workers(workers, || ldsample::discrepancy::evaluate(&flat, d, &method, iterations, seed)))
+        .allow_threads(move || with_workers(workers, || ldsample::metrics::evaluate(&flat, d, &method, iterations, seed)))
         .map_err(to_py)?
         .map_err(to_py)?;
     Ok((r.value, r.exact, r.corner, r.closed))
@@ -212,7 +213,7 @@ fn pixel_discrepancy<'py>(
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let p = to_params(params)?;
-    let st = ldsample::pixel::Strategy::parse(strategy).map_err(to_py)?;
+    let st = ldsample::pixel::discrepancy::parse_strategy(strategy).map_err(to_py)?;
     let (name, scramble, method) = (name.to_string(), scramble.to_string(), method.to_string());
     let v = py
         .allow_threads(move || with_workers(workers, || ldsample::pixel::pixel_discrepancy(&name, &scramble, seed, spp, &p, width, height, st, &method)))
@@ -230,7 +231,7 @@ fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: 
         return Err(PyValueError::new_err(format!("periodogram needs (n, 2) points; got d = {}", a.ncols())));
     }
     let flat: Vec<f64> = a.iter().copied().collect();
-    let p = py.allow_threads(move || with_workers(workers, || ldsample::spectrum::periodogram(&flat, size))).map_err(to_py)?.map_err(to_py)?;
+    let p = py.allow_threads(move || with_workers(workers, || ldsample::metrics::spectrum::periodogram(&flat, size))).map_err(to_py)?.map_err(to_py)?;
     Ok(p.into_pyarray(py).reshape([size, size])?)
 }
 
@@ -241,8 +242,8 @@ fn t_value(py: Python<'_>, words: numpy::PyReadonlyArray2<'_, u32>, m: usize) ->
     let s = a.ncols();
     let flat: Vec<u32> = a.iter().copied().collect();
     py.allow_threads(move || {
-        let cols = ldsample::netq::net_matrices(&flat, s, m)?;
-        ldsample::netq::t_value(&cols, m)
+        let cols = ldsample::metrics::net::net_matrices(&flat, s, m)?;
+        ldsample::metrics::net::t_value(&cols, m)
     })
     .map_err(to_py)
 }
@@ -253,7 +254,7 @@ fn min_distance(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult
     let a = x.as_array();
     let d = a.ncols();
     let flat: Vec<f64> = a.iter().copied().collect();
-    py.allow_threads(move || ldsample::netq::min_toroidal_distance(&flat, d)).map_err(to_py)
+    py.allow_threads(move || ldsample::metrics::distance::min_toroidal_distance(&flat, d)).map_err(to_py)
 }
 
 /// Squared L2 spherical-cap discrepancy of (n, 3) unit vectors.
@@ -265,7 +266,7 @@ fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers:
         return Err(PyValueError::new_err(format!("cap discrepancy needs (n, 3) unit vectors; got d = {}", a.ncols())));
     }
     let flat: Vec<f64> = a.iter().copied().collect();
-    py.allow_threads(move || with_workers(workers, || ldsample::sphere::cap_discrepancy_squared(&flat))).map_err(to_py)?.map_err(to_py)
+    py.allow_threads(move || with_workers(workers, || ldsample::metrics::cap::cap_discrepancy_squared(&flat))).map_err(to_py)?.map_err(to_py)
 }
 
 /// Renders a scene: (image (height, width), render_seconds, sampling_seconds, samples, threads).
@@ -288,7 +289,7 @@ fn render<'py>(
     tables: usize,
     table_xor: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, u64, usize)> {
-    use ldsample::render::sampler::{SamplerSpec, Strategy};
+    use ldsample::pixel::{SamplerSpec, Strategy};
     let p = to_params(params)?;
     let st = Strategy::parse(strategy).map_err(to_py)?;
     let sc = ldsample::render::scene::scene(scene, width, height).map_err(to_py)?;
@@ -320,7 +321,7 @@ fn warp<'py>(py: Python<'py>, name: &str, x: numpy::PyReadonlyArray2<'_, f64>, p
     let flat: Vec<f64> = a.iter().copied().collect();
     let name = name.to_string();
     let (out, d) = py
-        .allow_threads(move || with_workers(workers, || ldsample::warps::apply(&name, &flat, &params, inverse)))
+        .allow_threads(move || with_workers(workers, || ldsample::warp::apply(&name, &flat, &params, inverse)))
         .map_err(to_py)?
         .map_err(to_py)?;
     Ok(out.into_pyarray(py).reshape([n, d])?)
@@ -329,20 +330,20 @@ fn warp<'py>(py: Python<'py>, name: &str, x: numpy::PyReadonlyArray2<'_, f64>, p
 /// The measure (area or solid angle) of a warp's domain.
 #[pyfunction]
 fn warp_measure(name: &str, params: Vec<f64>) -> PyResult<f64> {
-    ldsample::warps::measure(name, &params).map_err(to_py)
+    ldsample::warp::measure(name, &params).map_err(to_py)
 }
 
 /// Exact irradiance from a uniformly emitting polygon (Lambert's formula), clipped to the horizon.
 #[pyfunction]
 fn polygon_irradiance(dirs: Vec<[f64; 3]>, normal: [f64; 3], radiance: f64) -> f64 {
-    ldsample::warps::polygon_irradiance(&dirs, normal, radiance)
+    ldsample::warp::polygon_irradiance(&dirs, normal, radiance)
 }
 
 /// Every generator: name, kind, doc, randomizations, params, integer output, max_dim.
 #[pyfunction]
 fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
     core_catalogue()
-        .into_iter()
+        .iter()
         .map(|g| {
             let d = PyDict::new(py);
             d.set_item("name", g.name)?;
@@ -362,7 +363,7 @@ fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
 /// Bytes one output may take before it is refused.
 #[pyfunction]
 fn max_output_bytes() -> u64 {
-    ldsample::limits::max_output_bytes()
+    ldsample::runtime::max_output_bytes()
 }
 
 #[pymodule]

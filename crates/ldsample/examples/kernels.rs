@@ -1,6 +1,6 @@
 //! Kernel timings into a pre-faulted buffer (compute cost without first-touch page faults).
 //! Run: cargo run --release --example kernels -p ldsample
-use ldsample::generator::{Generator, Output, Params};
+use ldsample::registry::{Generator, Output, Params};
 use std::time::Instant;
 
 fn main() {
@@ -12,7 +12,7 @@ fn main() {
             let mut best = f64::INFINITY;
             for _ in 0..5 {
                 let t = Instant::now();
-                ldsample::parallel::with_workers(Some(1), || g.fill(0, Output::F64(&mut buf))).unwrap().unwrap();
+                ldsample::runtime::with_workers(Some(1), || g.fill(0, Output::F64(&mut buf))).unwrap().unwrap();
                 best = best.min(t.elapsed().as_secs_f64());
             }
             println!("{name:8} {scr:18} d={d:3} {:7.3} ns/coord", best / (n * d) as f64 * 1e9);

@@ -50,7 +50,7 @@ pub fn cos(t: f64) -> f64 {
 mod tests {
     #[test]
     fn agrees_with_the_standard_library() {
-        let mut g = crate::rng::Pcg64::new(1, 0);
+        let mut g = crate::util::pcg::Pcg64::new(1, 0);
         let mut worst: f64 = 0.0;
         for i in 0..2_000_000 {
             let t = if i % 2 == 0 { g.next_f64() * 1000.0 } else { g.next_f64() * 8.0 };

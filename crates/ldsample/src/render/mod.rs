@@ -4,12 +4,11 @@
 
 pub mod exact;
 pub mod fastmath;
-pub mod sampler;
 pub mod scene;
 
 use crate::error::{Error, Result};
-use crate::generator::{Generator, Output};
-use sampler::{PixelSampler, SamplerSpec, Strategy};
+use crate::registry::{Generator, Output};
+use crate::pixel::{PixelSampler, SamplerSpec, Strategy};
 use scene::Scene;
 
 /// Largest film side, and largest samples per render.
@@ -164,7 +163,7 @@ pub fn rmse(a: &[f64], b: &[f64]) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::generator::Params;
+    use crate::registry::Params;
 
     fn spec(name: &str, scr: &str, strategy: Strategy, spp: usize) -> SamplerSpec {
         SamplerSpec { name: name.into(), scramble: scr.into(), seed: 3, spp, dims: 2, strategy, params: Params::new(), tables: 16, table_xor: false }
@@ -206,8 +205,8 @@ mod tests {
         let exact = exact::zoneplate_reference(&z);
         for (name, scr, st) in [("sobol", "owen", Strategy::Scramble), ("halton", "digit-permutation", Strategy::Scramble), ("sobol", "none", Strategy::Shift), ("sobol", "none", Strategy::Same), ("sobol", "none", Strategy::Global), ("gfsr", "none", Strategy::Stream), ("gfsr", "none", Strategy::Table)] {
             let sp = spec(name, scr, st, 64);
-            let a = crate::parallel::with_workers(Some(1), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
-            let b = crate::parallel::with_workers(Some(2), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
+            let a = crate::util::parallel::with_workers(Some(1), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
+            let b = crate::util::parallel::with_workers(Some(2), || render(&z, &sp, 64, 64, false)).unwrap().unwrap().0;
             assert_eq!(a, b, "{name} {scr} {st:?}");
             assert!(rmse(&a, &exact).unwrap() < 0.05, "{name} {st:?}");
         }

@@ -2,6 +2,7 @@
 //! right, y down) and of any further sample dimensions. Versioned, so cached references can tell
 //! when a scene changed.
 
+use crate::util::vec3::{dot, unit};
 use crate::error::{Error, Result};
 
 /// A scene evaluated at image-plane position (x, y) in pixels, with `extra` sample dimensions.
@@ -54,7 +55,7 @@ impl Scene for ZonePlate {
     }
     fn sum_pixel(&self, px: f64, py: f64, samples: &[f64], d: usize) -> f64 {
         #[cfg(target_arch = "x86_64")]
-        if d == 2 && std::is_x86_feature_detected!("avx2") {
+        if d == 2 && crate::util::simd::cpu().avx2 {
             // SAFETY: the CPU has AVX2 (checked above).
             return unsafe { zone_sum_avx2(self, px, py, samples) };
         }
@@ -110,14 +111,6 @@ pub struct Checker {
 const SPHERES: [([f64; 3], f64, f64); 3] = [([-1.3, 0.7, 4.0], 0.7, 0.75), ([0.5, 0.45, 3.0], 0.45, 0.55), ([1.9, 1.0, 7.0], 1.0, 0.65)];
 const EYE: [f64; 3] = [0.0, 1.2, 0.0];
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn norm(a: [f64; 3]) -> [f64; 3] {
-    let l = dot(a, a).sqrt();
-    [a[0] / l, a[1] / l, a[2] / l]
-}
-
 /// Nearest sphere hit along o + t d (t > eps): (t, index).
 fn hit_sphere(o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
     let mut best: Option<(f64, usize)> = None;
@@ -140,7 +133,7 @@ fn hit_sphere(o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
 
 impl Checker {
     fn light() -> [f64; 3] {
-        norm([-0.55, 1.0, -0.45])
+        unit([-0.55, 1.0, -0.45])
     }
     fn shadowed(p: [f64; 3]) -> bool {
         hit_sphere(p, Self::light()).is_some()
@@ -161,7 +154,7 @@ impl Scene for Checker {
         let u = (2.0 * x / w - 1.0) * t * w / h;
         let v = (1.0 - 2.0 * y / h) * t;
         let (ct, st) = (0.25f64.cos(), 0.25f64.sin());
-        let d = norm([u, v * ct - st, v * st + ct]);
+        let d = unit([u, v * ct - st, v * st + ct]);
         let l = Self::light();
         let plane_t = if d[1] < 0.0 { -EYE[1] / d[1] } else { f64::INFINITY };
         let sphere = hit_sphere(EYE, d);
@@ -169,7 +162,7 @@ impl Scene for Checker {
             Some((ts, k)) if ts < plane_t => {
                 let (c, _, albedo) = SPHERES[k];
                 let p = [EYE[0] + ts * d[0], EYE[1] + ts * d[1], EYE[2] + ts * d[2]];
-                let n = norm([p[0] - c[0], p[1] - c[1], p[2] - c[2]]);
+                let n = unit([p[0] - c[0], p[1] - c[1], p[2] - c[2]]);
                 let lit = dot(n, l).max(0.0);
                 let vis = if lit > 0.0 && !Self::shadowed([p[0] + 1e-7 * n[0], p[1] + 1e-7 * n[1], p[2] + 1e-7 * n[2]]) { 1.0 } else { 0.0 };
                 albedo * (0.2 + 0.8 * lit * vis)
@@ -213,7 +206,7 @@ impl Scene for SoftShadow {
     fn eval(&self, x: f64, y: f64, extra: &[f64]) -> f64 {
         let p = [-1.0 + 2.0 * x / self.width as f64, 1.0 - 2.0 * y / self.height as f64, 0.0];
         let rel = |v: [f64; 3]| [v[0] - p[0], v[1] - p[1], v[2] - p[2]];
-        let tri = crate::warps::SphericalTriangle::new(rel(LIGHT[0]), rel(LIGHT[1]), rel(LIGHT[2]));
+        let tri = crate::warp::SphericalTriangle::new(rel(LIGHT[0]), rel(LIGHT[1]), rel(LIGHT[2]));
         let d = tri.sample([extra[0], extra[1]]);
         let cos = d[2].max(0.0);
         // occluded if the ray from p hits the sphere in front of p

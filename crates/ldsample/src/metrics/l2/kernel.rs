@@ -1,0 +1,135 @@
+//! The reproducing kernels of the L2 discrepancies: the one definition (`L2Kind::k`, with its
+//! integrals `g` and `c0`), and `coef`, the same kernel split into moments for the O(N log N)
+//! 2D sweep (tested to reproduce `k`). `direct` holds a lane-parallel form, tested equal too.
+
+use crate::error::{Error, Result};
+use crate::util::dd::DD;
+
+/// Which L2 discrepancy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum L2Kind {
+    /// L2-star (Warnock 1972).
+    Star,
+    /// Centered (Hickernell 1998).
+    Centered,
+    /// Wrap-around (Hickernell 1998).
+    Wraparound,
+    /// Mixture (Zhou, Fang, Ning 2013).
+    Mixture,
+    /// Symmetric (Hickernell 1998).
+    Symmetric,
+}
+
+impl L2Kind {
+    /// Our names, in `L2Kind` order.
+    pub const NAMES: [&'static str; 5] = ["l2-star", "centered", "wraparound", "mixture", "symmetric"];
+    /// The kind by name.
+    pub fn parse(s: &str) -> Result<Self> {
+        Ok(match s {
+            "l2-star" => L2Kind::Star,
+            "centered" => L2Kind::Centered,
+            "wraparound" => L2Kind::Wraparound,
+            "mixture" => L2Kind::Mixture,
+            "symmetric" => L2Kind::Symmetric,
+            _ => return Err(Error::unknown(format!("unknown L2 discrepancy '{s}'; allowed: {}", Self::NAMES.join(", ")))),
+        })
+    }
+
+    /// The constant term: the integral of the kernel over the unit cube squared.
+    pub(crate) fn c0(self, d: usize) -> DD {
+        let base = match self {
+            L2Kind::Star => DD::ratio(1.0, 3.0),
+            L2Kind::Centered => DD::ratio(13.0, 12.0),
+            L2Kind::Wraparound | L2Kind::Symmetric => DD::ratio(4.0, 3.0),
+            L2Kind::Mixture => DD::ratio(19.0, 12.0),
+        };
+        base.powi(d as u32)
+    }
+
+    /// g(x): the kernel integrated over one argument, per coordinate.
+    pub(crate) fn g(self, x: f64) -> DD {
+        let a = DD::diff(x, 0.5).abs();
+        match self {
+            L2Kind::Star => (DD::ONE - DD::prod(x, x)).scale(0.5),
+            L2Kind::Centered => DD::ONE + a.scale(0.5) - (a * a).scale(0.5),
+            L2Kind::Wraparound => DD::ratio(4.0, 3.0),
+            L2Kind::Mixture => DD::ratio(5.0, 3.0) - a.scale(0.25) - (a * a).scale(0.25),
+            L2Kind::Symmetric => DD::ONE + DD::new(x).scale(2.0) - DD::prod(x, x).scale(2.0),
+        }
+    }
+
+    /// The kernel K(u, v) of one coordinate: the definition the other forms are tested against.
+    pub(crate) fn k(self, u: f64, v: f64) -> DD {
+        let delta = DD::diff(u, v).abs();
+        match self {
+            L2Kind::Star => DD::diff(1.0, u.max(v)),
+            L2Kind::Centered => {
+                let (a, b) = (DD::diff(u, 0.5).abs(), DD::diff(v, 0.5).abs());
+                DD::ONE + (a + b - delta).scale(0.5)
+            }
+            L2Kind::Wraparound => DD::new(1.5) - delta * (DD::ONE - delta),
+            L2Kind::Mixture => {
+                let (a, b) = (DD::diff(u, 0.5).abs(), DD::diff(v, 0.5).abs());
+                DD::new(1.875) - (a + b).scale(0.25) - delta * 0.75 + (delta * delta).scale(0.5)
+            }
+            L2Kind::Symmetric => (DD::ONE - delta).scale(2.0),
+        }
+    }
+
+    /// Which of the moments (1, u, u^2, a) the kernel uses.
+    pub(crate) fn moments(self) -> &'static [usize] {
+        match self {
+            L2Kind::Star | L2Kind::Symmetric => &[0, 1],
+            L2Kind::Centered => &[0, 1, 3],
+            L2Kind::Wraparound => &[0, 1, 2],
+            L2Kind::Mixture => &[0, 1, 2, 3],
+        }
+    }
+
+    /// Coefficients C with K(u, v) = sum_a C_a(u) M_a(v), for v <= u (`le`) or v > u.
+    pub(crate) fn coef(self, u: f64, le: bool) -> [DD; 4] {
+        let s = if le { 1.0 } else { -1.0 }; // |u - v| = s (u - v)
+        let uu = DD::new(u);
+        let u2 = DD::prod(u, u);
+        let a = DD::diff(u, 0.5).abs();
+        let z = DD::ZERO;
+        match self {
+            L2Kind::Star => {
+                if le {
+                    [DD::diff(1.0, u), z, z, z]
+                } else {
+                    [DD::ONE, DD::new(-1.0), z, z]
+                }
+            }
+            // 1 + a_u/2 + a_v/2 - s (u - v)/2
+            L2Kind::Centered => [DD::ONE + a.scale(0.5) - uu.scale(0.5 * s), DD::new(0.5 * s), z, DD::new(0.5)],
+            // 3/2 - s (u - v) + u^2 - 2uv + v^2
+            L2Kind::Wraparound => [DD::new(1.5) - uu * s + u2, DD::new(s) - uu.scale(2.0), DD::ONE, z],
+            // 15/8 - a_u/4 - a_v/4 - 3 s (u - v)/4 + (u^2 - 2uv + v^2)/2
+            L2Kind::Mixture => [
+                DD::new(1.875) - a.scale(0.25) - uu * (0.75 * s) + u2.scale(0.5),
+                DD::new(0.75 * s) - uu,
+                DD::new(0.5),
+                DD::new(-0.25),
+            ],
+            // 2 - 2 s (u - v)
+            L2Kind::Symmetric => [DD::new(2.0) - uu.scale(2.0 * s), DD::new(2.0 * s), z, z],
+        }
+    }
+    /// The index of the lane-parallel form of the kernel in `direct` (tested equal to `k`).
+    pub(crate) fn lane_form(self) -> u8 {
+        match self {
+            L2Kind::Star => 0,
+            L2Kind::Centered => 1,
+            L2Kind::Wraparound => 2,
+            L2Kind::Mixture => 3,
+            L2Kind::Symmetric => 4,
+        }
+    }
+}
+
+/// The moments (1, v, v^2, |v - 1/2|) that `coef` multiplies.
+pub(crate) fn moment_values(v: f64) -> [DD; 4] {
+    [DD::ONE, DD::new(v), DD::prod(v, v), DD::diff(v, 0.5).abs()]
+}
+

@@ -1,0 +1,151 @@
+//! Exact star discrepancy in any dimension: d = 1 and 2 by their own routines, d >= 3 by a
+//! sweep over the last coordinate whose every stop is a weighted (d-1)-dimensional problem on
+//! the points below it, pruned by bounds from exact stops (the result stays exact).
+
+use crate::error::{Error, Result};
+use crate::metrics::star::boxes::StarBox;
+use crate::metrics::star::d1::star_1d;
+use crate::metrics::star::sweep::star_2d;
+
+/// Elementary operations an exact star discrepancy costs, roughly (N^(d - 1/2) for d >= 2).
+pub fn exact_star_cost(n: usize, d: usize) -> f64 {
+    match d {
+        1 => n as f64 * (n as f64).log2().max(1.0),
+        _ => 2.0 * (n as f64).powf(d as f64 - 0.5),
+    }
+}
+
+/// Work above which `star_exact` refuses and points to the threshold-accepting bound.
+pub const MAX_EXACT_STAR_COST: f64 = 2e11;
+
+/// Exact star discrepancy of n points in [0,1]^d. d = 1: the closed form; d = 2: the blocked
+/// sweep, O(N^1.5); d >= 3: a sweep over the last coordinate whose every stop is a weighted
+/// (d-1)-dimensional problem on the points below it, O(N^(d-1/2)) (3D: O(N^2.5), the class of
+/// Dobkin, Eppstein & Mitchell 1996).
+pub fn star_exact(x: &[f64], d: usize) -> Result<StarBox> {
+    let n = crate::metrics::points::check_points(x, d)?;
+    let cost = exact_star_cost(n, d);
+    if cost > MAX_EXACT_STAR_COST {
+        return Err(Error::too_large(format!(
+            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-bound' (threshold accepting: a certified lower bound)"
+        )));
+    }
+    match d {
+        1 => star_1d(x).map(|r| StarBox { value: r.value, corner: vec![r.corner[0]], closed: r.closed }),
+        2 => star_2d(x).map(|r| StarBox { value: r.value, corner: r.corner.to_vec(), closed: r.closed }),
+        _ => {
+            let inv_n = 1.0 / n as f64;
+            let (c, o) = rayon::join(|| weighted_max(x, d, inv_n, 1.0, true, true), || weighted_max(x, d, inv_n, 1.0, false, true));
+            Ok(if o.0 >= c.0 {
+                StarBox { value: o.0.max(0.0), corner: o.1, closed: false }
+            } else {
+                StarBox { value: c.0, corner: c.1, closed: true }
+            })
+        }
+    }
+}
+
+/// max over critical boxes of count/N - w vol (closed) or w vol - count/N (open) for the rows
+/// of `x` (d columns); N is fixed by inv_n, so subsets keep the full point count.
+fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel: bool) -> (f64, Vec<f64>) {
+    let k = x.len() / d;
+    if d == 2 {
+        let (pts, ys) = crate::metrics::star::blocked::prepare(x);
+        let (v, c) = crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w, closed);
+        return (v, c.to_vec());
+    }
+    // sort rows by the last coordinate; stop at each distinct value and at 1
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by(|&a, &b| x[a * d + d - 1].total_cmp(&x[b * d + d - 1]));
+    let mut stops: Vec<(f64, usize, usize)> = Vec::new(); // (z, #rows < z, #rows <= z)
+    let mut i = 0;
+    while i < k {
+        let z = x[order[i] * d + d - 1];
+        let mut j = i;
+        while j < k && x[order[j] * d + d - 1] == z {
+            j += 1;
+        }
+        stops.push((z, i, j));
+        i = j;
+    }
+    if stops.last().map(|s| s.0) != Some(1.0) {
+        stops.push((1.0, k, k));
+    }
+    let sub: Vec<f64> = order.iter().flat_map(|&r| x[r * d..r * d + d - 1].iter().copied()).collect();
+    let solve = |&(z, lt, le): &(f64, usize, usize)| {
+        let rows = if closed { le } else { lt };
+        let (v, mut c) = weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false);
+        c.push(z);
+        (v, c)
+    };
+    let run = |idx: &[usize]| -> Vec<(f64, Vec<f64>)> {
+        if parallel {
+            use rayon::prelude::*;
+            idx.par_iter().map(|&i| solve(&stops[i])).collect()
+        } else {
+            idx.iter().map(|&i| solve(&stops[i])).collect()
+        }
+    };
+    // Exact values at every r-th stop bound all the others (the value moves by at most the
+    // points added over N one way and by w times the z step the other way), so only stops
+    // whose bound beats the best value found need their own sweep.
+    let l = stops.len();
+    let r = ((l as f64).sqrt() as usize / 4).max(1);
+    let sample: Vec<usize> = (0..l).step_by(r).chain(std::iter::once(l - 1)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+    let mut value: Vec<Option<(f64, Vec<f64>)>> = vec![None; l];
+    for (&i, v) in sample.iter().zip(run(&sample)) {
+        value[i] = Some(v);
+    }
+    let best_of = |value: &[Option<(f64, Vec<f64>)>]| {
+        value.iter().flatten().fold((f64::NEG_INFINITY, Vec::new()), |a, b| if b.0 > a.0 { b.clone() } else { a })
+    };
+    let mut best = best_of(&value);
+    // bound from stop a (earlier) and stop b (later) onto stop i
+    let count = |i: usize| if closed { stops[i].2 } else { stops[i].1 } as f64;
+    let bound = |a: usize, va: f64, i: usize, forward: bool| -> f64 {
+        // forward: from an earlier stop a to a later i; else from a later a to an earlier i
+        let (dz, dc) = if forward { (stops[i].0 - stops[a].0, count(i) - count(a)) } else { (stops[a].0 - stops[i].0, count(a) - count(i)) };
+        match (closed, forward) {
+            (true, true) => va + dc * inv_n,
+            (true, false) => va + w * dz,
+            (false, true) => va + w * dz,
+            (false, false) => va + dc * inv_n,
+        }
+    };
+    // Sweep the stop of highest bound, re-deriving every bound from its nearest exact
+    // neighbours after each batch: evaluations cluster where the maximum can still be.
+    let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
+    let mut ub = vec![f64::INFINITY; l];
+    loop {
+        let mut prev: Option<usize> = None;
+        for i in 0..l {
+            match &value[i] {
+                Some(_) => prev = Some(i),
+                None => ub[i] = prev.map_or(f64::INFINITY, |a| bound(a, value[a].as_ref().unwrap().0, i, true)),
+            }
+        }
+        let mut next: Option<usize> = None;
+        for i in (0..l).rev() {
+            match &value[i] {
+                Some(_) => next = Some(i),
+                None => {
+                    if let Some(b) = next {
+                        ub[i] = ub[i].min(bound(b, value[b].as_ref().unwrap().0, i, false));
+                    }
+                }
+            }
+        }
+        let mut cands: Vec<(f64, usize)> = (0..l).filter(|&i| value[i].is_none() && ub[i] > best.0).map(|i| (ub[i], i)).collect();
+        if cands.is_empty() {
+            break;
+        }
+        let take = batch.min(cands.len());
+        cands.select_nth_unstable_by(take - 1, |p, q| q.0.total_cmp(&p.0).then(p.1.cmp(&q.1)));
+        let idx: Vec<usize> = cands[..take].iter().map(|c| c.1).collect();
+        for (&i, v) in idx.iter().zip(run(&idx)) {
+            value[i] = Some(v);
+        }
+        best = best_of(&value);
+    }
+    best
+}

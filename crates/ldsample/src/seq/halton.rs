@@ -1,0 +1,301 @@
+//! Halton sequences and Hammersley point sets over prime-base radical inverses, with their
+//! randomizations: random digit permutations, nested (Owen) scrambling and Cranley-Patterson
+//! rotation.
+
+use crate::error::{Error, Result};
+use crate::util::parallel::par_rows;
+use crate::arith::radical::{first_primes, Base, DigitPerm, LowTable, Odometer};
+use crate::randomize::cranley_patterson::toroidal_shift;
+use crate::randomize::owen::{owen64, owen_radical, owen_radical_keys, OWEN_CAPACITY};
+use crate::randomize::{CranleyPatterson, DigitPermutation, RadicalKind};
+use crate::util::hash::{hash2, hash3, purpose, u64_to_unit_f64};
+use crate::util::word::FromUnit;
+
+/// The Halton sequence (fraction = None) or the Hammersley set (fraction = Some(N): dimension
+/// 0 is n/N), with one radical-inverse randomization.
+#[derive(Debug, Clone)]
+pub struct Halton {
+    name: &'static str,
+    d: usize,
+    fraction: Option<u64>,
+    bases: Vec<Base>,
+    kind: RadicalKind,
+    perms: Vec<DigitPerm>,
+    tables: Vec<LowTable>,
+    /// Owen: per radical dimension, one key per digit position (the last is the tail's).
+    owen_keys: Vec<Vec<u64>>,
+    keys: Vec<u64>,
+    shifts: CranleyPatterson,
+}
+
+impl Halton {
+    /// The Halton sequence in bases 2, 3, 5, ... (one prime per dimension).
+    pub fn halton(d: usize, kind: RadicalKind, seed: u64) -> Result<Self> {
+        Self::build("halton", d, None, kind, seed)
+    }
+
+    /// The n_total-point Hammersley set: (n/N, phi_2(n), phi_3(n), ...).
+    pub fn hammersley(n_total: u64, d: usize, kind: RadicalKind, seed: u64) -> Result<Self> {
+        if n_total == 0 {
+            return Err(Error::invalid("hammersley: the set size N must be >= 1"));
+        }
+        Self::build("hammersley", d, Some(n_total), kind, seed)
+    }
+
+    fn build(name: &'static str, d: usize, fraction: Option<u64>, kind: RadicalKind, seed: u64) -> Result<Self> {
+        if d == 0 {
+            return Err(Error::invalid(format!("{name}: d must be >= 1")));
+        }
+        let radical_dims = if fraction.is_some() { d - 1 } else { d };
+        let bases: Vec<Base> = first_primes(radical_dims, name)?.iter().map(|&p| Base::new(p)).collect();
+        let plain_tables = if kind == RadicalKind::Owen || kind == RadicalKind::DigitPermutation {
+            Vec::new()
+        } else {
+            bases.iter().map(|b| LowTable::new(b, None)).collect()
+        };
+        let empty = CranleyPatterson::from_shifts(Vec::new());
+        let h = Halton { name, d, fraction, bases, kind, perms: Vec::new(), tables: plain_tables, owen_keys: Vec::new(), keys: Vec::new(), shifts: empty };
+        Ok(h.reseeded(seed))
+    }
+
+    /// The same construction under another seed: only the keyed parts are rebuilt (the bases
+    /// and the unpermuted digit tables are kept), so a per-pixel reseeding is cheap.
+    pub fn reseeded(&self, seed: u64) -> Self {
+        let (d, fraction, kind) = (self.d, self.fraction, self.kind);
+        let bases = &self.bases;
+        let keys: Vec<u64> = (0..d).map(|j| hash3(seed, purpose::OWEN_RADICAL, j as u64)).collect();
+        let perms: Vec<DigitPerm> = match kind {
+            RadicalKind::DigitPermutation => {
+                let dp = DigitPermutation::new(seed);
+                bases.iter().enumerate().map(|(j, b)| dp.for_dim(j, b)).collect()
+            }
+            _ => Vec::new(),
+        };
+        let shifts = CranleyPatterson::with_purpose(seed, d, purpose::CRANLEY_PATTERSON_RADICAL);
+        let tables = match kind {
+            RadicalKind::Owen => Vec::new(),
+            RadicalKind::DigitPermutation => bases.iter().enumerate().map(|(j, b)| LowTable::new(b, perms.get(j))).collect(),
+            _ => self.tables.clone(),
+        };
+        let owen_keys = if kind == RadicalKind::Owen {
+            bases.iter().enumerate().map(|(j, b)| owen_radical_keys(seed, j + fraction.is_some() as usize, b.b)).collect()
+        } else {
+            Vec::new()
+        };
+        Halton { name: self.name, d, fraction, bases: bases.clone(), kind, perms, tables, owen_keys, keys, shifts }
+    }
+
+    pub fn dim(&self) -> usize {
+        self.d
+    }
+
+    /// How many points exist: N for Hammersley; for Halton the index where some base runs out
+    /// of exact digits (at least 2^32 for every supported base).
+    pub fn capacity(&self) -> u64 {
+        if let Some(n) = self.fraction {
+            return n;
+        }
+        self.bases
+            .iter()
+            .map(|b| if self.kind == RadicalKind::Owen { OWEN_CAPACITY.min(b.capacity) } else { b.capacity })
+            .min()
+            .unwrap_or(u64::MAX)
+    }
+
+    fn check_range(&self, start: u64, n: u64) -> Result<()> {
+        let cap = self.capacity();
+        if start as u128 + n as u128 > cap as u128 {
+            let what = if self.fraction.is_some() { "points in the set" } else { "exactly representable points" };
+            return Err(Error::too_large(format!("{}: start={start} + n={n} exceeds the {cap} {what}", self.name)));
+        }
+        Ok(())
+    }
+
+    /// The fraction coordinate n/N, randomized as the rest of the point.
+    #[inline]
+    fn fraction_value(&self, n: u64, total: u64) -> f64 {
+        match self.kind {
+            RadicalKind::None | RadicalKind::CranleyPatterson => n as f64 / total as f64,
+            RadicalKind::DigitPermutation | RadicalKind::Owen if total.is_power_of_two() => {
+                // n/N is the m-digit binary fraction of n: scramble its digits like a base-2 word.
+                let m = total.trailing_zeros();
+                let w = if m == 0 { 0 } else { n << (64 - m) };
+                let s = if self.kind == RadicalKind::Owen { owen64(w, self.keys[0]) } else { w ^ self.keys[0] };
+                u64_to_unit_f64(s)
+            }
+            _ => {
+                // Not a digit expansion: jitter within the point's stratum [n/N, (n+1)/N).
+                let x = (n as f64 + u64_to_unit_f64(hash2(self.keys[0], n))) / total as f64;
+                if x >= 1.0 {
+                    1.0f64.next_down()
+                } else {
+                    x
+                }
+            }
+        }
+    }
+
+    /// Column `j` (a radical dimension) of m rows from index `first`, written with stride d:
+    /// the low digits come from a table, the high digits from an odometer stepped rarely.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn fill_column<T: FromUnit>(&self, base: &Base, j: usize, first: u64, col: &mut [T], d: usize, m: usize, shift: Option<f64>) {
+        let table = &self.tables[j];
+        let mut high = Odometer::from_position(base, self.perms.get(j), first / table.size, table.k);
+        let mut low = (first % table.size) as usize;
+        let mut hr = high.numerator();
+        let scale = base.scale;
+        let mut r = 0;
+        while r < m {
+            let run = (m - r).min(table.size as usize - low);
+            for (t, o) in table.t[low..low + run].iter().zip(col[r * d..].iter_mut().step_by(d)) {
+                let x = (hr + t) as f64 / scale;
+                *o = T::from_unit(match shift {
+                    None => x,
+                    Some(s) => toroidal_shift(x, s),
+                });
+            }
+            r += run;
+            low += run;
+            if low == table.size as usize {
+                low = 0;
+                high.step();
+                hr = high.numerator();
+            }
+        }
+    }
+
+    /// Points start..start+n into `out` (row-major n x d), in parallel.
+    pub fn fill<T: FromUnit>(&self, start: u64, out: &mut [T]) -> Result<()> {
+        let d = self.d;
+        let n = (out.len() / d) as u64;
+        self.check_range(start, n)?;
+        let off = self.fraction.is_some() as usize;
+        par_rows(out, d, |first, rows| {
+            let first = start + first;
+            if self.kind == RadicalKind::Owen {
+                for (r, row) in rows.chunks_exact_mut(d).enumerate() {
+                    let idx = first + r as u64;
+                    if let Some(total) = self.fraction {
+                        row[0] = T::from_unit(self.fraction_value(idx, total));
+                    }
+                    for (j, base) in self.bases.iter().enumerate() {
+                        row[j + off] = T::from_unit(owen_radical(base, &self.owen_keys[j], idx));
+                    }
+                }
+                return;
+            }
+            let m = rows.len() / d;
+            let cp = self.kind == RadicalKind::CranleyPatterson;
+            if let Some(total) = self.fraction {
+                for r in 0..m {
+                    let x = self.fraction_value(first + r as u64, total);
+                    rows[r * d] = T::from_unit(if cp { self.shifts.apply(x, 0) } else { x });
+                }
+            }
+            for (j, base) in self.bases.iter().enumerate() {
+                let shift = if cp { Some(self.shifts.shifts()[j + off]) } else { None };
+                self.fill_column(base, j, first, &mut rows[j + off..], d, m, shift);
+            }
+        });
+        Ok(())
+    }
+}
+
+impl crate::seq::Sequence for Halton {
+    fn dims(&self) -> usize {
+        self.d
+    }
+    fn capacity(&self) -> u128 {
+        Halton::capacity(self) as u128
+    }
+    /// Random access: one digit expansion of `index` (the bulk fill adds a table of the low
+    /// digits to an odometer of the high ones, which is the same integer numerator).
+    fn value(&self, index: u64, dim: usize) -> f64 {
+        let cp = self.kind == RadicalKind::CranleyPatterson;
+        if let Some(total) = self.fraction {
+            if dim == 0 {
+                let x = self.fraction_value(index, total);
+                return if cp { self.shifts.apply(x, 0) } else { x };
+            }
+        }
+        let off = self.fraction.is_some() as usize;
+        let (j, base) = (dim - off, &self.bases[dim - off]);
+        if self.kind == RadicalKind::Owen {
+            return owen_radical(base, &self.owen_keys[j], index);
+        }
+        let x = Odometer::new(base, self.perms.get(j), index).value();
+        if cp {
+            self.shifts.apply(x, dim)
+        } else {
+            x
+        }
+    }
+    fn fill<T: FromUnit>(&self, start: u64, out: &mut [T]) -> Result<()> {
+        Halton::fill(self, start, out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::randomize::RadicalKind;
+
+    fn pts(r: &Halton, n: usize) -> Vec<f64> {
+        let mut out = vec![0.0; n * r.dim()];
+        r.fill(0, &mut out).unwrap();
+        out
+    }
+
+    #[test]
+    fn golden_halton() {
+        let h = Halton::halton(2, RadicalKind::None, 0).unwrap();
+        let p = pts(&h, 4);
+        assert_eq!(p, vec![0.0, 0.0, 0.5, 1.0 / 3.0, 0.25, 2.0 / 3.0, 0.75, 1.0 / 9.0]);
+    }
+
+    #[test]
+    fn golden_hammersley() {
+        let h = Halton::hammersley(4, 3, RadicalKind::None, 0).unwrap();
+        let p = pts(&h, 4);
+        assert_eq!(p, vec![0.0, 0.0, 0.0, 0.25, 0.5, 1.0 / 3.0, 0.5, 0.25, 2.0 / 3.0, 0.75, 0.75, 1.0 / 9.0]);
+    }
+
+    #[test]
+    fn randomized_points_stay_in_unit_cube_and_strata() {
+        for kind in [RadicalKind::DigitPermutation, RadicalKind::Owen, RadicalKind::CranleyPatterson] {
+            let h = Halton::halton(5, kind, 7).unwrap();
+            let p = pts(&h, 3 * 3 * 3 * 9);
+            assert!(p.iter().all(|&x| (0.0..1.0).contains(&x)));
+            if kind != RadicalKind::CranleyPatterson {
+                // the first 3^3 points hit each third-width stratum of base 3 nine... exactly once per 1/27
+                let mut c = [0u32; 27];
+                for r in 0..27 {
+                    c[(p[r * 5 + 1] * 27.0) as usize] += 1;
+                }
+                assert!(c.iter().all(|&x| x == 1), "{kind:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn owen_digit_split_is_exact() {
+        // the reciprocal trick must equal true division for every base and edge index
+        for &b in &[3u64, 5, 7, 1031, 65537, 1_299_709] {
+            let magic = (u64::MAX / b).wrapping_add(1);
+            for n in [0u64, 1, b - 1, b, b + 1, (1 << 32) - 1, (1 << 32) - b, 123_456_789] {
+                let q = ((n as u128 * magic as u128) >> 64) as u64;
+                assert_eq!(q, n / b, "b={b} n={n}");
+            }
+        }
+    }
+
+    #[test]
+    fn hammersley_range_is_checked() {
+        let h = Halton::hammersley(10, 2, RadicalKind::None, 0).unwrap();
+        let mut out = vec![0.0; 22];
+        assert!(h.fill(0, &mut out).is_err());
+        let mut out = vec![0.0; 10];
+        assert!(h.fill(5, &mut out).is_ok());
+    }
+}
