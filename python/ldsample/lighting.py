@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _core
 from ._api import points
 from .warps import polygon_irradiance, spherical_triangle
 
@@ -53,7 +54,8 @@ def configurations(count: int, seed: int = 0) -> list[dict[str, np.ndarray]]:
     return out
 
 
-STREAMS = ("ansi-rand", "random", "gfsr")
+# pseudo-random generators are used as streams (consecutive indices), the others per pattern
+STREAMS = tuple(g["name"] for g in _core.catalogue() if g["family"] == "pseudo-random")
 
 
 def _pattern(name: str, scramble: str, n: int, seed: int, index: int | None = None) -> np.ndarray:
@@ -100,7 +102,7 @@ def lighting_study(
     rows = []
     for label, name, scr in gens:
         for n in ns:
-            if name == "jittered" and round(n**0.5) ** 2 != n:
+            if _core.check_size(name, n, 2) is not None:
                 continue
             fixed = _pattern(name, scr, n, seed) if scr == "none" and name not in STREAMS + ("jittered",) else None
             errs = []
@@ -120,7 +122,7 @@ def lighting_study(
         exact = np.array([polygon_irradiance(light, p, cfg["normal"]) for p in pts])
         for label, name, scr in gens:
             for n in ns:
-                if name == "jittered" and round(n**0.5) ** 2 != n:
+                if _core.check_size(name, n, 2) is not None:
                     continue
                 fixed = _pattern(name, scr, n, seed) if scr == "none" and name not in STREAMS + ("jittered",) else None
                 est = np.array([estimate(cfg, fixed if fixed is not None else

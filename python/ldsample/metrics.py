@@ -20,9 +20,11 @@ import numpy as np
 from . import _core
 from ._api import check_workers
 
-STAR_METHODS = ("star", "star-bound", "extreme")
-L2_METHODS = ("l2-star", "centered", "wraparound", "mixture", "symmetric")
-METHODS = STAR_METHODS + L2_METHODS
+# the method lists come from the core: (name, "sup" or "l2")
+_ALL, PIXEL_METHODS = _core.methods()
+STAR_METHODS = tuple(m for m, fam in _ALL if fam == "sup")
+L2_METHODS = tuple(m for m, fam in _ALL if fam == "l2")
+METHODS = tuple(m for m, _ in _ALL)
 
 
 def as_points(x: Any, what: str = "x") -> np.ndarray:

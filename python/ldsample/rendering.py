@@ -24,9 +24,10 @@ import numpy as np
 from . import __version__, _core
 from ._api import check_int, check_seed, check_workers
 
-SCENES = ("zoneplate", "scene", "light")
-STRATEGIES = ("same", "shift", "scramble", "global", "stream", "table")
-SCENE_VERSION = {"zoneplate": 1, "scene": 1, "light": 1}
+# scene names, versions and pixel strategies come from the core
+SCENES = tuple(name for name, _, _ in _core.scenes())
+SCENE_VERSION = {name: version for name, version, _ in _core.scenes()}
+STRATEGIES = tuple(_core.strategies()[0])
 
 
 def _check_scene(scene: str) -> str:

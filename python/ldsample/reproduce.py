@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import __version__
+from . import __version__, _core
 from ._api import points
 from .plot import plot_point_sets
 
@@ -134,7 +134,7 @@ def section_discrepancy(out: Path, preset: Preset, seed: int) -> dict:
     rows = []
     for label, name, scramble, strategy, params in TABLE3_ROWS:
         for spp in preset.spp:
-            if name == "jittered" and round(spp ** 0.5) ** 2 != spp:
+            if _core.check_size(name, spp, 2) is not None:
                 continue
             cell = {"pattern": label, "generator": name, "scramble": scramble, "strategy": strategy, "spp": spp}
             for method in ("star", "l2-star"):
@@ -207,7 +207,7 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
         rows = []
         for label, name, strategy, scr in RENDER_ROWS:
             for spp in preset.spp:
-                if name == "jittered" and round(spp**0.5) ** 2 != spp:
+                if _core.check_size(name, spp, 2) is not None:
                     continue
                 img, st = render(scene, name, spp, size=size, strategy=strategy, scramble=scr, seed=seed)
                 if spp == preset.spp[0]:
@@ -249,7 +249,7 @@ def section_convergence(out: Path, preset: Preset, seed: int) -> dict:
 
     size = max(16, min(128, preset.image // 2))
     spps = [1 << k for k in range(0, preset.conv_max.bit_length())]
-    squares = [s for s in spps if round(s**0.5) ** 2 == s]
+    squares = [s for s in spps if _core.check_size("jittered", s, 2) is None]
     runs = [("sobol", "scramble", "owen", spps), ("random", "stream", "none", spps), ("jittered", "scramble", "none", squares),
             ("halton", "shift", "none", spps), ("lattice-sequence", "shift", "none", spps)]
     result: dict = {"size": size, "figures": {}, "slopes": {}}

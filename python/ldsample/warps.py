@@ -16,7 +16,6 @@ True
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
@@ -43,7 +42,7 @@ def _rows(x: Any, d: int, what: str) -> np.ndarray:
 
 class Warp:
     """A warp: call it on (n, 2) points in [0,1]^2; `.inverse` maps back; `.pdf` is the density
-    with respect to area (disk, triangle) or solid angle (the spherical maps)."""
+    with respect to area (disk, triangle) or solid angle (the spherical maps), from the core."""
 
     def __init__(self, name: str, out_dim: int, doc: str):
         self.name = name
@@ -61,28 +60,25 @@ class Warp:
         return _core.warp_measure(self.name, _params(self.name, params))
 
     def pdf(self, p: Any, *params: Any) -> np.ndarray:
-        p = _rows(p, self.out_dim, "p")
-        if self.name == "cosine-hemisphere":
-            return np.maximum(p[:, 2], 0.0) / math.pi
-        m = self.measure(*params)
-        return np.full(len(p), 1.0 / m if m > 0 else 0.0)
+        """The density at each row of `p` (0 off the domain)."""
+        return _core.warp_pdf(self.name, _rows(p, self.out_dim, "p"), _params(self.name, params))
 
     def __repr__(self) -> str:
         return f"<warp {self.name}>"
 
 
-concentric_disk = Warp("concentric-disk", 2, "Shirley-Chiu concentric map to the unit disk (pdf 1/pi).")
-uniform_sphere = Warp("uniform-sphere", 3, "Uniform sphere: z = 1 - 2u, phi = 2 pi v (pdf 1/(4 pi)).")
-uniform_hemisphere = Warp("uniform-hemisphere", 3, "Uniform hemisphere about +z (pdf 1/(2 pi)).")
-cosine_hemisphere = Warp("cosine-hemisphere", 3, "Cosine-weighted hemisphere (Malley; pdf cos(theta)/pi).")
-cone = Warp("cone", 3, "Uniform cone about +z; parameter cos(theta_max).")
-triangle = Warp("triangle", 3, "Uniform planar triangle (Turk); parameters the vertices a, b, c.")
-spherical_triangle = Warp("spherical-triangle", 3, "Arvo's area-preserving map to the spherical triangle with vertex directions a, b, c.")
-spherical_rectangle = Warp("spherical-rectangle", 3, "Urena-Fajardo-King map: corner, edge x, edge y, shading point.")
-spherical_polygon = Warp("spherical-polygon", 3, "Fan of Arvo triangles with the first coordinate reused; parameters the vertex directions.")
-
-ALL = [concentric_disk, uniform_sphere, uniform_hemisphere, cosine_hemisphere, cone, triangle, spherical_triangle,
-       spherical_rectangle, spherical_polygon]
+# one Warp per core warp, named as the core names it (with underscores)
+ALL = [Warp(name, out_dim, doc) for name, _, out_dim, doc in _core.warps()]
+_BY_NAME = {w.name.replace("-", "_"): w for w in ALL}
+concentric_disk = _BY_NAME["concentric_disk"]
+uniform_sphere = _BY_NAME["uniform_sphere"]
+uniform_hemisphere = _BY_NAME["uniform_hemisphere"]
+cosine_hemisphere = _BY_NAME["cosine_hemisphere"]
+cone = _BY_NAME["cone"]
+triangle = _BY_NAME["triangle"]
+spherical_triangle = _BY_NAME["spherical_triangle"]
+spherical_rectangle = _BY_NAME["spherical_rectangle"]
+spherical_polygon = _BY_NAME["spherical_polygon"]
 
 
 def polygon_irradiance(vertices: Any, point: Any, normal: Any, radiance: float = 1.0) -> float:

@@ -3,7 +3,7 @@
 use ldsample::registry::{catalogue as core_catalogue, Generator as CoreGenerator, Output, Params, Value};
 use ldsample::runtime::with_workers;
 use ldsample::Error;
-use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
@@ -104,6 +104,21 @@ impl Generator {
         }
     }
 
+    /// Coordinate `dim` of point `index` by random access (equals `fill` in float64).
+    fn value(&self, index: u64, dim: usize) -> PyResult<f64> {
+        self.inner.value(index, dim).map_err(to_py)
+    }
+
+    /// The integer word of coordinate `dim` of point `index` (integer constructions).
+    fn word(&self, index: u64, dim: usize) -> PyResult<u64> {
+        self.inner.word(index, dim).map_err(to_py)
+    }
+
+    /// The same generator under another seed, when only keys change (else None).
+    fn reseeded(&self, seed: u64) -> Option<Generator> {
+        self.inner.reseeded(seed).map(|inner| Generator { inner })
+    }
+
     /// gfsr: the largest k such that k consecutive words are equidistributed to v bits.
     fn k_distribution(&self, py: Python<'_>, v: usize) -> PyResult<usize> {
         let g = &self.inner;
@@ -131,23 +146,9 @@ fn progress_fn(cb: Option<PyObject>) -> impl Fn(usize, usize) + Sync {
 #[pyfunction]
 #[pyo3(signature = (n, criterion="p2", d=2, keep=10, method=None, progress=None))]
 fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize, method: Option<&str>, progress: Option<PyObject>) -> PyResult<Vec<(Vec<u64>, f64)>> {
-    use ldsample::search::lattice::{search_2d, search_cbc, search_korobov, Criterion};
-    let c = Criterion::parse(criterion).map_err(to_py)?;
-    let method = method.map(str::to_string);
+    let (criterion, method) = (criterion.to_string(), method.map(str::to_string));
     let prog = progress_fn(progress);
-    let r = py.allow_threads(move || -> ldsample::Result<Vec<ldsample::search::lattice::Scored>> {
-        match (d, method.as_deref()) {
-            (2, None) | (2, Some("exhaustive")) => search_2d(n, c, keep, &prog),
-            (_, m) if c != Criterion::P2 => Err(Error::invalid(format!(
-                "lattice search: criterion {} is 2D-only (exhaustive); got d={d}, method={}",
-                c.name(),
-                m.unwrap_or("default")
-            ))),
-            (_, None) | (_, Some("korobov")) => search_korobov(n, d, keep),
-            (_, Some("cbc")) => search_cbc(n, d).map(|s| vec![s]),
-            (_, Some(m)) => Err(Error::unknown(format!("lattice search: unknown method '{m}'; allowed: exhaustive (2D), korobov, cbc"))),
-        }
-    });
+    let r = py.allow_threads(move || ldsample::search::lattice::search(n, &criterion, d, keep, method.as_deref(), &prog));
     Ok(r.map_err(to_py)?.into_iter().map(|s| (s.z, s.value)).collect())
 }
 
@@ -348,6 +349,7 @@ fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
             let d = PyDict::new(py);
             d.set_item("name", g.name)?;
             d.set_item("kind", g.kind)?;
+            d.set_item("family", g.family)?;
             d.set_item("doc", g.doc)?;
             d.set_item("randomizations", g.randomizations.to_vec())?;
             let params: Vec<(String, String, String)> =
@@ -358,6 +360,45 @@ fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
             Ok(d)
         })
         .collect()
+}
+
+/// The pixel strategies of the renderer, and those of the per-pixel discrepancy.
+#[pyfunction]
+fn strategies() -> (Vec<&'static str>, Vec<&'static str>) {
+    (ldsample::pixel::Strategy::NAMES.to_vec(), ldsample::pixel::discrepancy::PIXEL_STRATEGIES.to_vec())
+}
+
+/// Every discrepancy method with its family ("sup" or "l2"); and the per-pixel methods.
+#[pyfunction]
+fn methods() -> (Vec<(&'static str, &'static str)>, Vec<&'static str>) {
+    let all = ldsample::metrics::METHODS.iter().map(|&m| (m, ldsample::metrics::method_family(m).expect("listed methods have a family"))).collect();
+    (all, ldsample::pixel::discrepancy::PIXEL_METHODS.to_vec())
+}
+
+/// Every scene: (name, version, extra sample dimensions).
+#[pyfunction]
+fn scenes() -> Vec<(&'static str, u32, usize)> {
+    ldsample::render::scene::scene_info()
+}
+
+/// Every warp: (name, parameter values, output dimension, doc).
+#[pyfunction]
+fn warps() -> Vec<(&'static str, Option<usize>, usize, &'static str)> {
+    ldsample::warp::WARPS.iter().map(|w| (w.name, (w.params != usize::MAX).then_some(w.params), w.out_dim, w.doc)).collect()
+}
+
+/// The density of a warp at the rows of p (its output space).
+#[pyfunction]
+fn warp_pdf<'py>(py: Python<'py>, name: &str, p: numpy::PyReadonlyArray2<'_, f64>, params: Vec<f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let flat: Vec<f64> = p.as_array().iter().copied().collect();
+    let v = ldsample::warp::pdf(name, &flat, &params).map_err(to_py)?;
+    Ok(v.into_pyarray(py))
+}
+
+/// None when generator `name` accepts N = n points in d dimensions, else why not.
+#[pyfunction]
+fn check_size(name: &str, n: u64, d: usize) -> Option<String> {
+    ldsample::registry::check_size(name, n, d).err().map(|e| e.message().to_string())
 }
 
 /// Bytes one output may take before it is refused.
@@ -371,6 +412,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Generator>()?;
     m.add_function(wrap_pyfunction!(catalogue, m)?)?;
     m.add_function(wrap_pyfunction!(max_output_bytes, m)?)?;
+    m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    m.add_function(wrap_pyfunction!(methods, m)?)?;
+    m.add_function(wrap_pyfunction!(scenes, m)?)?;
+    m.add_function(wrap_pyfunction!(warps, m)?)?;
+    m.add_function(wrap_pyfunction!(warp_pdf, m)?)?;
+    m.add_function(wrap_pyfunction!(check_size, m)?)?;
     m.add_function(wrap_pyfunction!(search_lattice, m)?)?;
     m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;

@@ -27,6 +27,16 @@ pub struct Evaluation {
     pub closed: Option<bool>,
 }
 
+/// Whether a method is a sup-norm discrepancy ("sup": star, star-bound, extreme) or an L2 one
+/// ("l2": its value is squared unless the caller asks for the root).
+pub fn method_family(method: &str) -> Result<&'static str> {
+    match method {
+        "star" | "star-bound" | "extreme" => Ok("sup"),
+        m if l2::L2Kind::parse(m).is_ok() => Ok("l2"),
+        m => Err(Error::unknown(format!("unknown discrepancy method '{m}'; allowed: {}", METHODS.join(", ")))),
+    }
+}
+
 /// Every method `evaluate` knows.
 pub const METHODS: [&str; 8] = ["star", "star-bound", "extreme", "l2-star", "centered", "wraparound", "mixture", "symmetric"];
 

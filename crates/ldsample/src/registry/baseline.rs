@@ -89,6 +89,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "random",
+                family: "pseudo-random",
                 kind: "sequence",
                 doc: "independent uniform points from PCG64 (XSL-RR 128/64), random access by index",
                 randomizations: NONE_ONLY,
@@ -96,11 +97,13 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: Some("uint64"),
                 max_dim: MAX_FREE_DIM,
             },
+            size_rule: None,
             build: |r| Ok((Arc::new(Random { d: r.d, seed: r.seed_or_entropy() }), u64::MAX as u128)),
         },
         Entry {
             info: GeneratorInfo {
                 name: "ansi-rand",
+                family: "pseudo-random",
                 kind: "sequence",
                 doc: "the ANSI C example rand() (LCG 1103515245, 12345; 15-bit output), points rand()/32768; seed is srand()'s, default 1",
                 randomizations: NONE_ONLY,
@@ -108,6 +111,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: Some("uint32 (the raw rand() values)"),
                 max_dim: MAX_FREE_DIM,
             },
+            size_rule: None,
             build: |r| {
                 let s = r.seed.unwrap_or(1);
                 if s > u32::MAX as u64 {
@@ -119,6 +123,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "jittered",
+                family: "stratified",
                 kind: "point set",
                 doc: "one uniform point in each cell of a k^d grid; N = size must be k^d",
                 randomizations: NONE_ONLY,
@@ -126,6 +131,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: 64,
             },
+            size_rule: Some(|n, d| crate::seq::stratified::Jittered::new(n, d, 0).map(|_| ())),
             build: |r| {
                 let n = r.need_size()?;
                 let reseed: fn(&Jittered, u64) -> Jittered = |j, seed| Jittered { seed, ..j.clone() };
@@ -135,6 +141,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "n-rooks",
+                family: "stratified",
                 kind: "point set",
                 doc: "N-rooks / Latin hypercube: one point per 1/N stratum in every dimension",
                 randomizations: NONE_ONLY,
@@ -142,6 +149,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: MAX_FREE_DIM,
             },
+            size_rule: None,
             build: |r| {
                 let n = r.need_size()?;
                 crate::util::limits::check_output(n, r.d as u64, 4)?;
@@ -151,6 +159,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "poisson-disk",
+                family: "blue-noise",
                 kind: "point set",
                 doc: "Poisson-disk set: dart throwing (Cook 1986) or Bridson 2007; no two points closer than radius",
                 randomizations: NONE_ONLY,
@@ -164,6 +173,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: poisson::MAX_DART_DIM,
             },
+            size_rule: None,
             build: |r| {
                 let n = r.need_size()?;
                 let d = r.d;

@@ -42,6 +42,7 @@ pub(crate) fn sobol() -> Vec<Entry> {
     vec![Entry {
         info: GeneratorInfo {
             name: "sobol",
+            family: "digital",
             kind: "sequence",
             doc: "Sobol sequence, Joe-Kuo new-joe-kuo-6.21201 direction numbers, Gray-code order (equals SciPy unscrambled)",
             randomizations: &Base2Kind::NAMES,
@@ -49,6 +50,7 @@ pub(crate) fn sobol() -> Vec<Entry> {
             integer: Some("uint32 (bits=32) or uint64 (bits=64)"),
             max_dim: crate::arith::directions::MAX_DIM,
         },
+        size_rule: None,
         build: build_sobol,
     }]
 }
@@ -81,6 +83,7 @@ pub(crate) fn gfsr_set() -> Vec<Entry> {
     vec![Entry {
         info: GeneratorInfo {
             name: "gfsr-set",
+            family: "digital",
             kind: "point set",
             doc: "full-period GFSR / Tausworthe set: all overlapping tuples over one period plus the origin, N = 2^m",
             randomizations: &["none", "digital-shift", "owen"],
@@ -95,6 +98,7 @@ pub(crate) fn gfsr_set() -> Vec<Entry> {
             integer: Some("uint32 (top-aligned words)"),
             max_dim: 32,
         },
+        size_rule: Some(|n, _| if n.is_power_of_two() && n >= 4 { Ok(()) } else { Err(Error::invalid(format!("gfsr-set: N must be a power of two >= 4 (N = 2^m); got {n}"))) }),
         build: |r| {
             let n = r.need_size()?;
             let kind = Base2Kind::parse(r.scramble)?;

@@ -15,6 +15,7 @@ pub(crate) fn entries() -> Vec<Entry> {
     vec![Entry {
         info: GeneratorInfo {
             name: "gfsr",
+            family: "pseudo-random",
             kind: "sequence",
             doc: "Lewis-Payne GFSR u_i = u_{i-p+q} xor u_{i-p} (primitive trinomial checked), points are non-overlapping d-tuples",
             randomizations: &["none"],
@@ -33,6 +34,7 @@ pub(crate) fn entries() -> Vec<Entry> {
             integer: Some("uint32 (bits=32) or uint64 (bits=64)"),
             max_dim: MAX_FREE_DIM,
         },
+        size_rule: None,
         build: build_gfsr,
     }]
 }

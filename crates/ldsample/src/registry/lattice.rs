@@ -35,6 +35,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "lattice",
+                family: "lattice",
                 kind: "point set",
                 doc: "rank-1 lattice ({n z_1/N}, ..., {n z_d/N}): good lattice points by search, Korobov or CBC vectors",
                 randomizations: SHIFTS,
@@ -49,6 +50,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: 4096,
             },
+            size_rule: None,
             build: |r| {
                 let n = r.need_size()?;
                 let z = lattice_vector(&r.rd, n, r.d)?;
@@ -60,6 +62,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "fibonacci",
+                family: "lattice",
                 kind: "point set",
                 doc: "Fibonacci lattice (n/F_k, {n F_{k-1}/F_k}); N must be a Fibonacci number",
                 randomizations: SHIFTS,
@@ -67,6 +70,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: 2,
             },
+            size_rule: Some(|n, _| crate::seq::lattice::fibonacci_generator(n).map(|_| ())),
             build: |r| {
                 let n = r.need_size()?;
                 if r.d != 2 {
@@ -81,6 +85,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "lattice-sequence",
+                family: "lattice",
                 kind: "sequence",
                 doc: "extensible rank-1 lattice sequence {phi_2(i) z}; default z: Kuo's lattice-33002-1024-1048576.9125 (as QMCPy)",
                 randomizations: SHIFTS,
@@ -88,6 +93,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: 9125,
             },
+            size_rule: None,
             build: build_sequence,
         },
     ]

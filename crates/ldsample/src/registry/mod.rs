@@ -61,6 +61,8 @@ pub(crate) type Built = (Arc<dyn Stream>, u128);
 /// One generator of the catalogue: what it is, and how to build it.
 pub(crate) struct Entry {
     pub info: GeneratorInfo,
+    /// The sizes N the construction accepts, when not every N (checked without building).
+    pub size_rule: Option<fn(u64, usize) -> Result<()>>,
     pub build: fn(&Request) -> Result<Built>,
 }
 
@@ -82,6 +84,17 @@ fn entries() -> &'static [Entry] {
 pub fn catalogue() -> &'static [GeneratorInfo] {
     static C: OnceLock<Vec<GeneratorInfo>> = OnceLock::new();
     C.get_or_init(|| entries().iter().map(|e| e.info.clone()).collect())
+}
+
+/// Whether generator `name` accepts N = `n` points in `d` dimensions (jittered: N = k^d;
+/// fibonacci: a Fibonacci number; gfsr-set: a power of two), without building it; the error
+/// says what is allowed.
+pub fn check_size(name: &str, n: u64, d: usize) -> Result<()> {
+    let e = entries().iter().find(|e| e.info.name == name).ok_or_else(|| Error::unknown(format!("unknown generator '{name}'")))?;
+    match e.size_rule {
+        Some(rule) => rule(n, d),
+        None => Ok(()),
+    }
 }
 
 /// A fresh seed from the operating system's hasher keys and the clock (for seed = None).

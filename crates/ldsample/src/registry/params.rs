@@ -38,6 +38,8 @@ pub struct ParamInfo {
 pub struct GeneratorInfo {
     /// The name the registry knows it by.
     pub name: &'static str,
+    /// The construction family: digital, radical, lattice, pseudo-random, stratified or blue-noise.
+    pub family: &'static str,
     /// "sequence" (extensible, any n) or "point set" (N fixed in advance).
     pub kind: &'static str,
     /// One line on the construction.

@@ -13,6 +13,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "halton",
+                family: "radical",
                 kind: "sequence",
                 doc: "Halton sequence, radical inverse in the j-th prime base in dimension j",
                 randomizations: &RadicalKind::NAMES,
@@ -20,6 +21,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: crate::arith::radical::MAX_PRIMES,
             },
+            size_rule: None,
             build: |r| {
                 let g = Halton::halton(r.d, RadicalKind::parse(r.scramble, r.name)?, r.seed_or_entropy())?;
                 let c = g.capacity() as u128;
@@ -29,6 +31,7 @@ pub(crate) fn entries() -> Vec<Entry> {
         Entry {
             info: GeneratorInfo {
                 name: "hammersley",
+                family: "radical",
                 kind: "point set",
                 doc: "Hammersley set (n/N, phi_2(n), phi_3(n), ...), N = size",
                 randomizations: &RadicalKind::NAMES,
@@ -36,6 +39,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 integer: None,
                 max_dim: crate::arith::radical::MAX_PRIMES + 1,
             },
+            size_rule: None,
             build: |r| {
                 let n = r.need_size()?;
                 let g = Halton::hammersley(n, r.d, RadicalKind::parse(r.scramble, r.name)?, r.seed_or_entropy())?;

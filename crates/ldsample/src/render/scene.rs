@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 
 /// A scene evaluated at image-plane position (x, y) in pixels, with `extra` sample dimensions.
 pub trait Scene: Sync + Send {
+    /// The scene's name.
     fn name(&self) -> &'static str;
     /// Bumped whenever the image changes, so cached references are invalidated.
     fn version(&self) -> u32;
@@ -14,6 +15,7 @@ pub trait Scene: Sync + Send {
     fn extra_dims(&self) -> usize {
         0
     }
+    /// The image at (x, y) pixels, with the extra sample dimensions.
     fn eval(&self, x: f64, y: f64, extra: &[f64]) -> f64;
     /// Sum over the samples of pixel (px, py): rows of `samples` are (u, v, extra...) offsets
     /// in [0, 1) within the pixel, `d` values each. Scenes may vectorise it.
@@ -224,12 +226,20 @@ impl Scene for SoftShadow {
     }
 }
 
+/// Every scene's name, in the order `scene` knows them.
+pub const SCENES: [&str; 3] = ["zoneplate", "scene", "light"];
+
 /// A scene by name.
 pub fn scene(name: &str, width: usize, height: usize) -> Result<Box<dyn Scene + Send>> {
     match name {
         "zoneplate" => Ok(Box::new(ZonePlate { width, height })),
         "scene" => Ok(Box::new(Checker { width, height })),
         "light" => Ok(Box::new(SoftShadow { width, height })),
-        _ => Err(Error::unknown(format!("unknown scene '{name}'; allowed: zoneplate, scene, light"))),
+        _ => Err(Error::unknown(format!("unknown scene '{name}'; allowed: {}", SCENES.join(", ")))),
     }
+}
+
+/// What the bindings list of a scene: (name, version, sample dimensions beyond the pixel).
+pub fn scene_info() -> Vec<(&'static str, u32, usize)> {
+    SCENES.iter().map(|&n| scene(n, 16, 16).map(|s| (n, s.version(), s.extra_dims())).expect("listed scenes build")).collect()
 }

@@ -361,6 +361,24 @@ pub fn cached_vector(n: u64, d: usize, criterion: Criterion, method: &str) -> Re
 }
 
 
+/// The lattice search by name, for the bindings and the CLI: d = 2 searches exhaustively by
+/// `criterion` (method None or "exhaustive"); d > 2 searches by P_2, by Korobov (the default)
+/// or CBC. The `keep` best (CBC: its one vector), best first.
+pub fn search(n: u64, criterion: &str, d: usize, keep: usize, method: Option<&str>, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<Scored>> {
+    let c = Criterion::parse(criterion)?;
+    match (d, method) {
+        (2, None) | (2, Some("exhaustive")) => search_2d(n, c, keep, progress),
+        (_, m) if c != Criterion::P2 => Err(Error::invalid(format!(
+            "lattice search: criterion {} is 2D-only (exhaustive); got d={d}, method={}",
+            c.name(),
+            m.unwrap_or("default")
+        ))),
+        (_, None) | (_, Some("korobov")) => search_korobov(n, d, keep),
+        (_, Some("cbc")) => search_cbc(n, d).map(|s| vec![s]),
+        (_, Some(m)) => Err(Error::unknown(format!("lattice search: unknown method '{m}'; allowed: exhaustive (2D), korobov, cbc"))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
