@@ -328,4 +328,94 @@ mod tests {
             assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{name} {scr}");
         }
     }
+
+    /// A size every catalogued generator accepts in `d` dimensions.
+    fn size_for(name: &str, d: usize) -> u64 {
+        match name {
+            "fibonacci" => 55,
+            "jittered" => 8u64.pow(d as u32),
+            "gfsr-set" => 64,
+            _ => 64,
+        }
+    }
+
+    /// Random access equals the bulk fill for every generator and randomization, at the first,
+    /// interior and last rows (the last valid index of each point set; deep indices of the
+    /// sequences), in f64 and in the integer output.
+    #[test]
+    fn value_and_word_equal_fill_everywhere() {
+        for info in catalogue().iter() {
+            for &scr in info.randomizations {
+                for d in [1usize, 2, 3] {
+                    if (info.name == "fibonacci" && d != 2) || d > info.max_dim {
+                        continue;
+                    }
+                    let n = size_for(info.name, d);
+                    let g = Generator::new(info.name, d, scr, Some(9), Some(n), &Params::new()).unwrap();
+                    let deep = g.capacity().min(1 << 40) as u64;
+                    let starts: Vec<u64> = if info.kind == "point set" { vec![0, n / 3, n - 5] } else { vec![0, 17, deep - 5] };
+                    for start in starts {
+                        let mut rows = vec![0.0; 5 * d];
+                        g.fill(start, Output::F64(&mut rows)).unwrap();
+                        for r in 0..5 {
+                            for j in 0..d {
+                                let v = g.value(start + r as u64, j).unwrap();
+                                assert_eq!(v.to_bits(), rows[r * d + j].to_bits(), "{} {scr} d={d} row {}", info.name, start + r as u64);
+                            }
+                        }
+                        if let Some(int) = info.integer {
+                            let mut w32 = vec![0u32; 5 * d];
+                            let mut w64 = vec![0u64; 5 * d];
+                            let words: Vec<u64> = if g.fill(start, Output::U32(&mut w32)).is_ok() {
+                                w32.iter().map(|&w| w as u64).collect()
+                            } else {
+                                g.fill(start, Output::U64(&mut w64)).unwrap();
+                                w64.clone()
+                            };
+                            for (k, &w) in words.iter().enumerate() {
+                                assert_eq!(g.word(start + (k / d) as u64, k % d).unwrap(), w, "{} {scr} {int}", info.name);
+                            }
+                        }
+                    }
+                    assert!(g.value(g.capacity().min(u64::MAX as u128) as u64, 0).is_err() || g.capacity() > u64::MAX as u128 / 2);
+                    assert!(g.value(0, d).is_err());
+                }
+            }
+        }
+    }
+
+    /// A reseeded generator equals the generator built with that seed, bit for bit.
+    #[test]
+    fn reseeding_equals_building_with_the_seed() {
+        let mut reseedable = 0;
+        for info in catalogue().iter() {
+            for &scr in info.randomizations {
+                let d = 2;
+                let n = size_for(info.name, d);
+                let g = Generator::new(info.name, d, scr, Some(1), Some(n), &Params::new()).unwrap();
+                if let Some(r) = g.reseeded(77) {
+                    reseedable += 1;
+                    let fresh = Generator::new(info.name, d, scr, Some(77), Some(n), &Params::new()).unwrap();
+                    let (mut a, mut b) = (vec![0.0; 40], vec![0.0; 40]);
+                    r.fill(0, Output::F64(&mut a)).unwrap();
+                    fresh.fill(0, Output::F64(&mut b)).unwrap();
+                    assert_eq!(a, b, "{} {scr}", info.name);
+                }
+            }
+        }
+        assert!(reseedable >= 15, "{reseedable}");
+    }
+
+    /// The catalogue is built once: the same allocation every time.
+    #[test]
+    fn catalogue_is_built_once() {
+        assert!(std::ptr::eq(catalogue().as_ptr(), catalogue().as_ptr()));
+        for info in catalogue().iter() {
+            assert!(["digital", "radical", "lattice", "pseudo-random", "stratified", "blue-noise"].contains(&info.family), "{}", info.name);
+        }
+        assert!(check_size("jittered", 50, 2).unwrap_err().message().contains("49"));
+        assert!(check_size("jittered", 49, 2).is_ok());
+        assert!(check_size("fibonacci", 56, 2).is_err());
+        assert!(check_size("gfsr-set", 96, 2).is_err());
+    }
 }

@@ -131,7 +131,7 @@ where
         Some(S::Word::NAME)
     }
     fn reseeded(&self, seed: u64) -> Option<Arc<dyn Stream>> {
-        Some(Arc::new(Scrambled::reseeded(self, seed)))
+        Scrambled::reseeded(self, seed).map(|s| Arc::new(s) as Arc<dyn Stream>)
     }
 }
 

@@ -30,6 +30,11 @@ pub trait DigitalSequence: Clone + Send + Sync + std::fmt::Debug {
     fn dims(&self) -> usize;
     /// Points that exist (index limit).
     fn capacity(&self) -> u128;
+    /// Whether the construction itself depends on a seed (LMS matrices, an index shuffle), so a
+    /// new seed needs a new construction, not just a new randomizer.
+    fn seeded(&self) -> bool {
+        false
+    }
     /// The unrandomized word of coordinate `dim` of point `index` (index < capacity).
     fn word(&self, index: u64, dim: usize) -> Self::Word;
     /// Rows start..start + out.len()/d randomized by `rand`; equal to `rand.apply(word(i, j), j)`.
@@ -104,9 +109,10 @@ impl<S: DigitalSequence, R: DigitalRandomizer> Scrambled<S, R> {
     pub fn fill<T: FromWord<S::Word>>(&self, start: u64, out: &mut [T]) -> Result<()> {
         self.seq.fill_with(&self.rand, start, out)
     }
-    /// The same sequence under a randomizer reseeded with `seed`.
-    pub fn reseeded(&self, seed: u64) -> Self {
-        Scrambled { seq: self.seq.clone(), rand: self.rand.reseeded(seed) }
+    /// The same sequence under a randomizer reseeded with `seed`; None when the construction
+    /// itself is seeded (then only a full build gives the seed's points).
+    pub fn reseeded(&self, seed: u64) -> Option<Self> {
+        (!self.seq.seeded()).then(|| Scrambled { seq: self.seq.clone(), rand: self.rand.reseeded(seed) })
     }
 }
 

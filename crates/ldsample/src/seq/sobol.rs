@@ -25,17 +25,20 @@ pub struct Sobol<W: Word> {
     d: usize,
     v: Vec<W>,
     shuffle: Option<NestedShuffle>,
+    /// LMS-scrambled matrices (seed-dependent).
+    lms: bool,
 }
 
 impl<W: Word> Sobol<W> {
     /// The first `d` dimensions of the Joe-Kuo Sobol sequence.
     pub fn new(d: usize) -> Result<Self> {
-        Ok(Sobol { d, v: direction_matrix::<W>(d)?, shuffle: None })
+        Ok(Sobol { d, v: direction_matrix::<W>(d)?, shuffle: None, lms: false })
     }
 
     /// The sequence with LMS-scrambled generator matrices (add `lms.shift()` as randomizer).
     pub fn with_lms(mut self, lms: &Lms) -> Self {
         lms.scramble_matrices(&mut self.v, self.d);
+        self.lms = true;
         self
     }
 
@@ -169,6 +172,9 @@ const BLOCK: usize = 512;
 
 impl<W: Word> DigitalSequence for Sobol<W> {
     type Word = W;
+    fn seeded(&self) -> bool {
+        self.lms || self.shuffle.is_some()
+    }
     fn dims(&self) -> usize {
         self.d
     }

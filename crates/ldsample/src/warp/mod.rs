@@ -201,6 +201,7 @@ pub fn measure(name: &str, params: &[f64]) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::util::vec3::sub;
 
     fn grid(k: usize) -> Vec<[f64; 2]> {
         (0..k * k).map(|i| [((i % k) as f64 + 0.37) / k as f64, ((i / k) as f64 + 0.61) / k as f64]).collect()
