@@ -43,6 +43,29 @@ def test_every_section_is_present_and_finite(report):
         assert s["seconds"] >= 0
 
 
+def test_every_linked_csv_exists_with_its_rows(report):
+    """Regression: the convergence section once wrote every integrand into a stale
+    `convergence_scene.csv`, so the zone-plate and scene CSVs were never written."""
+    summary = json.loads((report / "summary.json").read_text())
+    page = (report / "index.html").read_text() + (report / "report.md").read_text()
+    linked = set(re.findall(r"data/[A-Za-z0-9_.-]+\.csv", json.dumps(summary) + page))
+    assert linked
+    for rel in linked:
+        assert (report / rel).exists(), rel
+        assert list(csv.DictReader(open(report / rel))), rel
+    conv = summary["sections"]["convergence"]
+    for scene in ("zoneplate", "scene"):
+        rel = f"data/convergence_{scene}.csv"
+        assert rel in conv["csv"] and rel in page
+        rows = list(csv.DictReader(open(report / rel)))
+        assert {r["generator"] for r in rows} == {"sobol", "random", "jittered", "halton", "lattice-sequence"}
+    for key in conv["figures"]:
+        if key.startswith("integrand "):
+            rel = f"data/convergence_integrand_{key[len('integrand '):]}.csv"
+            rows = list(csv.DictReader(open(report / rel)))
+            assert {r["generator"] for r in rows} == {"sobol", "random", "halton"}, rel
+
+
 def test_resume_reuses_finished_sections(report):
     t = reproduce.run(report, preset="tiny", log=lambda s: None, progress=False, resume=True)
     summary = json.loads((t / "summary.json").read_text())

@@ -229,6 +229,8 @@ def write_report(out: Path, summary: dict) -> Path:
         for key, rel in c["figures"].items():
             d.image(rel, f"Convergence: {key}", "49%")
         d.table(["case", "fitted slope of log RMSE against log spp"], [[k, v] for k, v in c["slopes"].items()])
+        if c.get("csv"):
+            d.para("Data: " + ", ".join(c["csv"]))
     if "spectra" in sec:
         sp = sec["spectra"]
         for label, rel in sp["figures"].items():

@@ -1,0 +1,59 @@
+"""Sections 2 and 4: the paper's Tables 1-2 (render times) and 4-5 (RMS errors)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .. import _core
+from .common import kendall_tau, write_csv
+from .paper import PAPER_RMSE, PAPER_TIMES
+from .protocol import RENDER_ROWS, Preset
+
+
+def section_render(out: Path, preset: Preset, seed: int) -> dict:
+    """Tables 1, 2, 4, 5: render time and RMS error of every generator on both images, against
+    the exact (zone plate) or converged (scene) reference and against the paper's jittered-256."""
+    from ..plot import save_error_image, save_image
+    from ..rendering import reference, render, rmse
+
+    size = preset.image
+    result: dict = {"size": size, "tables": {}}
+    for scene in ("scene", "zoneplate"):
+        ref, info = reference(scene, size, spp=preset.ref_spp, realizations=preset.ref_k, detail=True)
+        jit = reference(scene, size, kind="jittered-256")
+        scale = 255.0 if scene == "zoneplate" else 1.0
+        rows = []
+        for label, name, strategy, scr in RENDER_ROWS:
+            for spp in preset.spp:
+                if _core.check_size(name, spp, 2) is not None:
+                    continue
+                img, st = render(scene, name, spp, size=size, strategy=strategy, scramble=scr, seed=seed)
+                if spp == preset.spp[0]:
+                    slug = name + ("-" + scr if scr != "none" else "") + "-" + strategy
+                    save_image(img, out / "images" / f"{scene}_{slug}_{spp}spp.png")
+                    save_error_image(img - ref, out / "images" / f"{scene}_{slug}_{spp}spp_error.png", limit=0.25)
+                k = (16, 64, 256).index(spp) if spp in (16, 64, 256) else None
+                rows.append({
+                    "pattern": label, "generator": name, "strategy": strategy, "scramble": scr, "spp": spp,
+                    "render_seconds": st["render_seconds"], "sampling_ns_per_sample": st["ns_per_sample"],
+                    "rmse": rmse(img, ref, scale=scale), "rmse_vs_jittered256": rmse(img, jit, scale=scale),
+                    "paper_seconds": PAPER_TIMES[scene].get(label, (None,) * 3)[k] if k is not None else None,
+                    "paper_rmse": PAPER_RMSE[scene].get(label, (None,) * 3)[k] if k is not None else None,
+                })
+        # each time relative to Sobol at the same spp, so that the two machines compare
+        for r in rows:
+            sob = next(x for x in rows if x["pattern"] == "Sobol" and x["spp"] == r["spp"])
+            r["time_vs_sobol"] = r["render_seconds"] / sob["render_seconds"]
+            r["paper_time_vs_sobol"] = (r["paper_seconds"] / sob["paper_seconds"]) if r["paper_seconds"] else None
+        name = {"scene": ("table1_scene_times_table4_scene_rmse", "Tables 1 and 4"),
+                "zoneplate": ("table2_zoneplate_times_table5_zoneplate_rmse", "Tables 2 and 5")}[scene]
+        write_csv(out / "data" / f"{name[0]}.csv", rows)
+        tau = {}
+        for spp in preset.spp:
+            both = [r for r in rows if r["spp"] == spp and r["paper_rmse"] is not None and r["paper_rmse"] > 0]
+            if len(both) >= 3:
+                tau[spp] = {"rmse": kendall_tau([r["paper_rmse"] for r in both], [r["rmse"] for r in both]),
+                            "rmse_vs_jittered256": kendall_tau([r["paper_rmse"] for r in both], [r["rmse_vs_jittered256"] for r in both])}
+        result["tables"][scene] = {"csv": f"data/{name[0]}.csv", "paper": name[1], "reference": info, "rows": rows,
+                                   "kendall_tau_vs_paper": tau}
+    return result
