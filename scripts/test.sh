@@ -5,4 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
 cargo test -p ldsample --quiet
+# the Rust API documentation builds without a warning (every public item documented)
+cargo rustdoc -p ldsample --quiet -- -D warnings
 python3 -m pytest -q

@@ -16,15 +16,19 @@ pub enum Error {
 }
 
 impl Error {
+    /// An invalid argument.
     pub fn invalid(msg: impl Into<String>) -> Self {
         Error::InvalidArgument(msg.into())
     }
+    /// An unknown name.
     pub fn unknown(msg: impl Into<String>) -> Self {
         Error::UnknownName(msg.into())
     }
+    /// A request too large for memory or for the index range.
     pub fn too_large(msg: impl Into<String>) -> Self {
         Error::TooLarge(msg.into())
     }
+    /// A construction that could not finish.
     pub fn failed(msg: impl Into<String>) -> Self {
         Error::Failed(msg.into())
     }
@@ -44,4 +48,5 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// The crate's result type.
 pub type Result<T> = std::result::Result<T, Error>;

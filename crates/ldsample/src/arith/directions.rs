@@ -17,8 +17,11 @@ const TABLE: &str = include_str!("../../data/joe-kuo/new-joe-kuo-6.21201");
 /// One row of the table: primitive polynomial degree s, inner coefficients a, initial m_1..m_s.
 #[derive(Debug, Clone)]
 pub struct PolyRow {
+    /// Degree of the primitive polynomial.
     pub s: u32,
+    /// Its interior coefficients as a bit mask.
     pub a: u32,
+    /// The initial direction numbers m_1..m_s.
     pub m: Vec<u32>,
 }
 

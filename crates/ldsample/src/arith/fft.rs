@@ -40,7 +40,7 @@ pub fn fft(re: &mut [f64], im: &mut [f64], inverse: bool) {
     }
 }
 
-/// Cyclic convolution c[i] = sum_k a[k] b[(i - k) mod n] of two real sequences of length n.
+/// Cyclic convolution `c[i] = sum_k a[k] b[(i - k) mod n]` of two real sequences of length n.
 pub fn cyclic_convolution(a: &[f64], b: &[f64]) -> Vec<f64> {
     let n = a.len();
     assert_eq!(b.len(), n);

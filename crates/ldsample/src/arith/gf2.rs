@@ -17,9 +17,11 @@ pub struct Poly {
 }
 
 impl Poly {
+    /// The zero polynomial.
     pub fn zero() -> Self {
         Poly { w: Vec::new() }
     }
+    /// The polynomial 1.
     pub fn one() -> Self {
         Poly { w: vec![1] }
     }
@@ -53,6 +55,7 @@ impl Poly {
             self.w.pop();
         }
     }
+    /// Whether it is 0.
     pub fn is_zero(&self) -> bool {
         self.w.is_empty()
     }
@@ -61,6 +64,7 @@ impl Poly {
         let last = *self.w.last()?;
         Some((self.w.len() - 1) * 64 + 63 - last.leading_zeros() as usize)
     }
+    /// The coefficient of x^i.
     pub fn bit(&self, i: usize) -> bool {
         self.w.get(i / 64).is_some_and(|&x| x >> (i % 64) & 1 == 1)
     }
@@ -86,6 +90,7 @@ impl Poly {
     pub fn words(&self) -> &[u64] {
         &self.w
     }
+    /// The sum (XOR of coefficients).
     pub fn add(&self, o: &Poly) -> Poly {
         let mut r = Poly { w: vec![0; self.w.len().max(o.w.len())] };
         for (i, x) in r.w.iter_mut().enumerate() {
@@ -161,14 +166,17 @@ pub struct Modulus {
 }
 
 impl Modulus {
+    /// Arithmetic modulo f (f nonzero).
     pub fn new(f: &Poly) -> Self {
         let deg = f.degree().expect("modulus must be nonzero");
         let low = f.exponents().into_iter().filter(|&e| e < deg).collect();
         Modulus { f: f.clone(), deg, low }
     }
+    /// The modulus f.
     pub fn poly(&self) -> &Poly {
         &self.f
     }
+    /// The degree of f.
     pub fn degree(&self) -> usize {
         self.deg
     }
@@ -202,9 +210,11 @@ impl Modulus {
         a.trim();
         a
     }
+    /// a b mod f.
     pub fn mul(&self, a: &Poly, b: &Poly) -> Poly {
         self.reduce(a.mul(b))
     }
+    /// a^2 mod f.
     pub fn square(&self, a: &Poly) -> Poly {
         self.reduce(a.square())
     }

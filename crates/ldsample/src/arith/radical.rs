@@ -45,8 +45,11 @@ pub fn first_primes(d: usize, who: &str) -> Result<&'static [u32]> {
 /// The digit layout of one base: K digits and their integer weights b^{K-1-i}.
 #[derive(Debug, Clone)]
 pub struct Base {
+    /// The base.
     pub b: u32,
+    /// Digits kept: the largest K with b^K <= 2^53.
     pub k: usize,
+    /// The integer weight b^(K-1-i) of digit i.
     pub weights: Vec<u64>,
     /// b^K as a double (exact, <= 2^53).
     pub scale: f64,
@@ -55,6 +58,7 @@ pub struct Base {
 }
 
 impl Base {
+    /// The layout of base b >= 2.
     pub fn new(b: u32) -> Self {
         assert!(b >= 2);
         let mut k = 0usize;
@@ -82,11 +86,13 @@ impl Base {
 /// A per-digit permutation: digit position i of a base uses `permute(a, b, keys[i])`.
 #[derive(Debug, Clone)]
 pub struct DigitPerm {
+    /// One permutation key per digit position.
     pub keys: Vec<u64>,
 }
 
 impl DigitPerm {
     #[inline(always)]
+    /// Digit a of position i, permuted (base b).
     pub fn apply(&self, i: usize, a: u32, b: u32) -> u32 {
         permute(a, b, self.keys[i])
     }
@@ -158,12 +164,15 @@ impl<'a> Odometer<'a> {
 }
 
 /// The combined contribution of the lowest `k` digit positions for every low index a < b^k:
-/// `t[a] = sum_i val_i(digit_i(a)) * b^{K-1-i}`. A column fill then adds t[a] to the
+/// `t[a] = sum_i val_i(digit_i(a)) * b^{K-1-i}`. A column fill then adds `t[a]` to the
 /// numerator of the higher positions and carries only once every b^k points.
 #[derive(Debug, Clone)]
 pub struct LowTable {
+    /// Low digit positions the table covers.
     pub k: usize,
+    /// Entries: b^k.
     pub size: u64,
+    /// The numerator contribution of every low index.
     pub t: Vec<u64>,
 }
 
@@ -171,6 +180,7 @@ pub struct LowTable {
 pub const LOW_TABLE_MAX: u64 = 1024;
 
 impl LowTable {
+    /// The table of `base`'s low digits, permuted by `perm` if given.
     pub fn new(base: &Base, perm: Option<&DigitPerm>) -> Self {
         let b = base.b as u64;
         let mut k = 0usize;

@@ -5,6 +5,7 @@
 use crate::util::dd::DD;
 use crate::error::{Error, Result};
 
+/// The squared L2 spherical-cap discrepancy of (n, 3) unit vectors, by Stolarsky's invariance.
 pub fn cap_discrepancy_squared(x: &[f64]) -> Result<f64> {
     use rayon::prelude::*;
     if x.len() % 3 != 0 || x.is_empty() {

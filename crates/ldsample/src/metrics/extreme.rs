@@ -1,5 +1,5 @@
 //! Exact extreme (unanchored box) discrepancy in 2D: sup over boxes [a, b) x [c, e) in
-//! [0,1]^2 of |count/N - area|, as in Dobkin, Eppstein & Mitchell 1996. For every x-slab
+//! `[0,1]^2` of |count/N - area|, as in Dobkin, Eppstein & Mitchell 1996. For every x-slab
 //! (closed [a, b] between point coordinates for the excess; open (a, b) with a in {0} u x's,
 //! b in x's u {1} for the deficit) the best y-interval is a maximum-difference scan over the
 //! slab's sorted y's: O(N^3) in all, parallel over the left edge.

@@ -39,8 +39,10 @@ pub enum Base2Kind {
 }
 
 impl Base2Kind {
+    /// The names `parse` accepts, `none` first.
     pub const NAMES: [&'static str; 4] = ["none", "digital-shift", "owen", "lms"];
 
+    /// The randomization by name.
     pub fn parse(name: &str) -> Result<Self> {
         match name {
             "none" => Ok(Base2Kind::None),
@@ -59,6 +61,7 @@ impl Base2Kind {
 /// The randomizations of a radical-inverse construction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RadicalKind {
+    /// The construction as it is.
     None,
     /// One random permutation of the digits 0..b-1 per digit position and dimension.
     DigitPermutation,
@@ -69,8 +72,10 @@ pub enum RadicalKind {
 }
 
 impl RadicalKind {
+    /// The names `parse` accepts, `none` first.
     pub const NAMES: [&'static str; 4] = ["none", "digit-permutation", "owen", "cranley-patterson"];
 
+    /// The randomization by name (`who` names the generator in the error).
     pub fn parse(name: &str, who: &str) -> Result<Self> {
         match name {
             "none" => Ok(RadicalKind::None),

@@ -222,7 +222,7 @@ impl Generator {
     }
 }
 
-/// Convenience: n points (rows 0..n) of a generator as a Vec<f64>, row-major n x d.
+/// Convenience: n points (rows 0..n) of a generator as a `Vec<f64>`, row-major n x d.
 pub fn points(name: &str, n: u64, d: usize, scramble: &str, seed: Option<u64>, params: &Params) -> Result<Vec<f64>> {
     let len = crate::util::limits::check_output(n, d as u64, 8)?;
     let g = Generator::new(name, d, scramble, seed, Some(n), params)?;

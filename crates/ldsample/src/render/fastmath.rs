@@ -18,6 +18,7 @@ fn round(x: f64) -> f64 {
 }
 
 #[inline(always)]
+/// cos(t) for 0 <= t < 2^20, error below 4e-16.
 pub fn cos(t: f64) -> f64 {
     let k = round(t * TWO_OVER_PI);
     let r = ((t - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;

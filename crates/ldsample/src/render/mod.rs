@@ -13,14 +13,19 @@ use scene::Scene;
 
 /// Largest film side, and largest samples per render.
 pub const MAX_SIZE: usize = 8192;
+/// Largest number of samples in one render.
 pub const MAX_SAMPLES: u128 = 1 << 40;
 
 /// Timings of one render.
 #[derive(Debug, Clone, Default)]
 pub struct RenderStats {
+    /// Wall seconds of the render.
     pub render_seconds: f64,
+    /// Wall seconds of a pass that only draws the samples (NaN for `global`).
     pub sampling_seconds: f64,
+    /// Samples drawn.
     pub samples: u64,
+    /// Worker threads used.
     pub threads: usize,
 }
 

@@ -29,14 +29,18 @@ pub trait Scene: Sync + Send {
 /// the corners (NOTES 3).
 #[derive(Debug, Clone)]
 pub struct ZonePlate {
+    /// Image width in pixels.
     pub width: usize,
+    /// Image height in pixels.
     pub height: usize,
 }
 
 impl ZonePlate {
+    /// The chirp rate pi / W.
     pub fn a(&self) -> f64 {
         std::f64::consts::PI / self.width as f64
     }
+    /// The image centre in pixels.
     pub fn centre(&self) -> (f64, f64) {
         (self.width as f64 / 2.0, self.height as f64 / 2.0)
     }
@@ -106,7 +110,9 @@ fn zone_sum(z: &ZonePlate, px: f64, py: f64, samples: &[f64], d: usize) -> f64 {
 /// and a sky gradient. Edges and texture at every frequency; values in [0, 1].
 #[derive(Debug, Clone)]
 pub struct Checker {
+    /// Image width in pixels.
     pub width: usize,
+    /// Image height in pixels.
     pub height: usize,
 }
 
@@ -188,7 +194,9 @@ impl Scene for Checker {
 /// one-sample irradiance estimate Omega cos(theta) V.
 #[derive(Debug, Clone)]
 pub struct SoftShadow {
+    /// Image width in pixels.
     pub width: usize,
+    /// Image height in pixels.
     pub height: usize,
 }
 

@@ -105,14 +105,20 @@ pub fn min_distance2(n: u64, g: u64) -> u128 {
 /// A 2D figure of merit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Criterion {
+    /// Zaremba's index (maximise).
     Zaremba,
+    /// P_alpha with alpha = 2 (minimise).
     P2,
+    /// Minimum toroidal distance (maximise).
     Distance,
+    /// Exact star discrepancy (minimise).
     Star,
 }
 
 impl Criterion {
+    /// The names `parse` accepts.
     pub const NAMES: [&'static str; 4] = ["zaremba", "p2", "distance", "star"];
+    /// The criterion by name.
     pub fn parse(s: &str) -> Result<Self> {
         match s {
             "zaremba" => Ok(Criterion::Zaremba),
@@ -122,6 +128,7 @@ impl Criterion {
             _ => Err(Error::unknown(format!("unknown lattice criterion '{s}'; allowed: {}", Self::NAMES.join(", ")))),
         }
     }
+    /// The criterion's name.
     pub fn name(self) -> &'static str {
         match self {
             Criterion::Zaremba => "zaremba",
@@ -139,6 +146,7 @@ impl Criterion {
 /// A scored generating vector.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scored {
+    /// The generating vector.
     pub z: Vec<u64>,
     /// The figure of merit (Zaremba rho; P_2; minimum distance; D*).
     pub value: f64,
@@ -146,6 +154,7 @@ pub struct Scored {
 
 /// Largest N for the exhaustive searches (O(N^2) for P_2, O(N^3) worst case for D*).
 pub const MAX_SEARCH_N: u64 = 1 << 17;
+/// Largest N for the exhaustive search by exact star discrepancy.
 pub const MAX_STAR_SEARCH_N: u64 = 1 << 13;
 
 /// Exhaustive search over g coprime to N for the 2D lattice (1, g); the `keep` best, best first,

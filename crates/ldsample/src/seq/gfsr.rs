@@ -39,14 +39,29 @@ pub const MAX_P: usize = 100_000;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Init {
     /// Column j at offset discard + j * delay (classic: delay = 100 p, discard = 5000 p).
-    LewisPayne { delay: u64, discard: u64 },
+    LewisPayne {
+        /// Offset between consecutive bit columns.
+        delay: u64,
+        /// Outputs skipped after initialisation.
+        discard: u64,
+    },
     /// Offsets chosen so k consecutive words are equidistributed to `resolution` bits.
-    FushimiTezuka { k: usize, resolution: usize, delay: u64, discard: u64 },
+    FushimiTezuka {
+        /// Words equidistributed together.
+        k: usize,
+        /// Bits of each word the k-distribution covers.
+        resolution: usize,
+        /// Starting column delay of the offset search.
+        delay: u64,
+        /// Outputs skipped after initialisation.
+        discard: u64,
+    },
     /// p words drawn from PCG64(seed) (every column nonzero).
     Seeded,
 }
 
 impl Init {
+    /// The names of the inits.
     pub const NAMES: [&'static str; 3] = ["lewis-payne", "fushimi-tezuka", "seeded"];
 }
 
@@ -143,9 +158,11 @@ impl<W: Word> Gfsr<W> {
         Ok(Gfsr { p, q, modulus, base: Arc::new(base), offsets, fill })
     }
 
+    /// The degree p of the trinomial.
     pub fn p(&self) -> usize {
         self.p
     }
+    /// Its middle exponent q.
     pub fn q(&self) -> usize {
         self.q
     }
@@ -348,6 +365,7 @@ impl<W: Word + FromWord<W>> GfsrPoints<W> {
         g
     }
 
+    /// The underlying word stream.
     pub fn generator(&self) -> &Gfsr<W> {
         &self.gen
     }

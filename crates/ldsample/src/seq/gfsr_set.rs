@@ -22,18 +22,31 @@ pub const MAX_DEGREE: usize = 24;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Mode {
     /// Column delay: bit j of U_n is a_{n + j delta}.
-    Gfsr { delay: u64 },
+    /// Column delay: bit j of U_n is a_{n + j delay}.
+    Gfsr {
+        /// The column delay.
+        delay: u64,
+    },
     /// Decimation: bit j of U_n is a_{s n + j}.
-    Tausworthe { decimation: u64 },
+    /// Decimation: bit j of U_n is a_{s n + j}.
+    Tausworthe {
+        /// The decimation, coprime to the period.
+        decimation: u64,
+    },
 }
 
 /// A shipped preset: the optimum of `search` for N = 2^m (star discrepancy, 2D, m-bit words).
 #[derive(Debug, Clone, Copy)]
 pub struct Preset {
+    /// The preset's name (n16, n64, ...).
     pub name: &'static str,
+    /// N = 2^m.
     pub m: usize,
+    /// The primitive polynomial as a bit mask including x^m.
     pub poly: u64,
+    /// Delay or decimation.
     pub mode: Mode,
+    /// Its exact 2D star discrepancy.
     pub star: f64,
 }
 
@@ -101,6 +114,7 @@ pub fn validate(poly: u64, mode: Mode, bits: u32) -> Result<usize> {
 }
 
 impl GfsrSet {
+    /// The set of 2^deg(poly) points in d dimensions (m-bit words unless `bits` is given).
     pub fn new(poly: u64, mode: Mode, bits: Option<u32>, d: usize) -> Result<Self> {
         let m0 = 63 - poly.max(1).leading_zeros() as usize;
         let bits = bits.unwrap_or(m0.clamp(1, 32) as u32);
@@ -124,9 +138,11 @@ impl GfsrSet {
         GfsrSet { m, bits, words, d }
     }
 
+    /// N = 2^m.
     pub fn size(&self) -> u64 {
         1 << self.m
     }
+    /// Bits per coordinate.
     pub fn bits(&self) -> u32 {
         self.bits
     }

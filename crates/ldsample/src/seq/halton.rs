@@ -85,6 +85,7 @@ impl Halton {
         Halton { name: self.name, d, fraction, bases: bases.clone(), kind, perms, tables, owen_keys, keys, shifts }
     }
 
+    /// Dimensions.
     pub fn dim(&self) -> usize {
         self.d
     }

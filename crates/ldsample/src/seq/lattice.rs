@@ -63,6 +63,7 @@ impl Lattice {
     pub fn vector(&self) -> &[u64] {
         &self.z
     }
+    /// N.
     pub fn size(&self) -> u64 {
         self.n
     }

@@ -11,13 +11,17 @@ use crate::util::pcg::Pcg64;
 
 /// The largest dimension each method supports (the neighbour search grows as 5^d).
 pub const MAX_DART_DIM: usize = 4;
+/// Most dimensions for Bridson's algorithm.
 pub const MAX_BRIDSON_DIM: usize = 3;
 
 use crate::util::hash::purpose::STREAM_POISSON;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How a Poisson-disk set is built.
 pub enum PoissonMethod {
+    /// Dart throwing (Cook 1986).
     Dart,
+    /// Bridson 2007, thinned to N.
     Bridson,
 }
 

@@ -48,6 +48,7 @@ impl<W: Word> Sobol<W> {
         self
     }
 
+    /// Dimensions.
     pub fn dim(&self) -> usize {
         self.d
     }

@@ -18,10 +18,15 @@ pub trait Word:
     + Shr<u32, Output = Self>
     + 'static
 {
+    /// Bits in the word.
     const BITS: u32;
+    /// The word 1.
     const ONE: Self;
+    /// The low BITS bits of x.
     fn from_u64(x: u64) -> Self;
+    /// The word as a u64.
     fn to_u64(self) -> u64;
+    /// Set bits.
     fn count_ones(self) -> u32;
 }
 
@@ -63,6 +68,7 @@ impl Word for u64 {
 ///
 /// Floats take the top 53 (f64) or 24 (f32) bits, so a stored value is always < 1.
 pub trait FromWord<W: Word>: Copy + Send + Sync {
+    /// The word stored as this type.
     fn from_word(w: W) -> Self;
 }
 
@@ -105,6 +111,7 @@ impl FromWord<u64> for u64 {
 
 /// An output element that a double in [0, 1) can be stored into without reaching 1.
 pub trait FromUnit: Copy + Send + Sync {
+    /// x in [0, 1) stored as this type, still below 1.
     fn from_unit(x: f64) -> Self;
 }
 

@@ -14,6 +14,7 @@ pub fn concentric_disk(u: [f64; 2]) -> [f64; 2] {
     [r * phi.cos(), r * phi.sin()]
 }
 
+/// The inverse of `concentric_disk`.
 pub fn concentric_disk_inverse(p: [f64; 2]) -> [f64; 2] {
     let (x, y) = (p[0], p[1]);
     let r = (x * x + y * y).sqrt();

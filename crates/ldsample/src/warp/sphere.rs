@@ -19,6 +19,7 @@ fn phi_unit(d: V3) -> f64 {
     (if p < 0.0 { p + 2.0 * PI } else { p }) / (2.0 * PI)
 }
 
+/// The inverse of `uniform_sphere`.
 pub fn uniform_sphere_inverse(d: V3) -> [f64; 2] {
     [clamp01((1.0 - d[2]) / 2.0), phi_unit(d)]
 }
@@ -31,6 +32,7 @@ pub fn uniform_hemisphere(u: [f64; 2]) -> V3 {
     [r * phi.cos(), r * phi.sin(), z]
 }
 
+/// The inverse of `uniform_hemisphere`.
 pub fn uniform_hemisphere_inverse(d: V3) -> [f64; 2] {
     [clamp01(d[2]), phi_unit(d)]
 }
@@ -41,6 +43,7 @@ pub fn cosine_hemisphere(u: [f64; 2]) -> V3 {
     [p[0], p[1], safe_sqrt(1.0 - p[0] * p[0] - p[1] * p[1])]
 }
 
+/// The inverse of `cosine_hemisphere`.
 pub fn cosine_hemisphere_inverse(d: V3) -> [f64; 2] {
     concentric_disk_inverse([d[0], d[1]])
 }
@@ -53,6 +56,7 @@ pub fn cone(u: [f64; 2], cos_max: f64) -> V3 {
     [r * phi.cos(), r * phi.sin(), z]
 }
 
+/// The inverse of `cone`.
 pub fn cone_inverse(d: V3, cos_max: f64) -> [f64; 2] {
     let w = 1.0 - cos_max;
     [if w > 0.0 { clamp01((1.0 - d[2]) / w) } else { 0.0 }, phi_unit(d)]

@@ -12,9 +12,11 @@ use crate::warp::spherical_triangle::SphericalTriangle;
 /// input's stratification carries over.
 #[derive(Debug, Clone)]
 pub struct SphericalPolygon {
+    /// The fan triangles.
     pub tris: Vec<SphericalTriangle>,
     /// cumulative area fractions, last = 1
     cdf: Vec<f64>,
+    /// The solid angle.
     pub area: f64,
 }
 
@@ -41,6 +43,7 @@ impl SphericalPolygon {
         Ok(SphericalPolygon { tris, cdf, area })
     }
 
+    /// The direction for u in `[0,1]^2`.
     pub fn sample(&self, u: [f64; 2]) -> V3 {
         let x = clamp01(u[0]);
         let k = self.cdf.iter().position(|&c| x < c).unwrap_or(self.tris.len() - 1);
@@ -50,6 +53,7 @@ impl SphericalPolygon {
         self.tris[k].sample([x1, u[1]])
     }
 
+    /// The density per unit solid angle.
     pub fn pdf(&self) -> f64 {
         if self.area > 0.0 {
             1.0 / self.area

@@ -22,10 +22,12 @@ pub struct SphericalRectangle {
     b0: f64,
     b1: f64,
     k: f64,
+    /// The solid angle.
     pub area: f64,
 }
 
 impl SphericalRectangle {
+    /// The rectangle with corner s and perpendicular edges ex, ey, seen from o.
     pub fn new(corner: V3, ex: V3, ey: V3, o: V3) -> Result<Self> {
         let (lx, ly) = (dot(ex, ex).sqrt(), dot(ey, ey).sqrt());
         if lx == 0.0 || ly == 0.0 || dot(ex, ey).abs() > 1e-9 * lx * ly {
@@ -113,6 +115,7 @@ impl SphericalRectangle {
         [clamp01(part / self.area), if h1 != h0 { clamp01((hv - h0) / (h1 - h0)) } else { 0.0 }]
     }
 
+    /// The density per unit solid angle.
     pub fn pdf(&self) -> f64 {
         if self.area > 0.0 {
             1.0 / self.area

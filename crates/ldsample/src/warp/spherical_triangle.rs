@@ -7,10 +7,15 @@ use std::f64::consts::PI;
 /// A spherical triangle with unit vertices, its angles and area (Girard).
 #[derive(Debug, Clone, Copy)]
 pub struct SphericalTriangle {
+    /// Vertex A (unit).
     pub a: V3,
+    /// Vertex B (unit).
     pub b: V3,
+    /// Vertex C (unit).
     pub c: V3,
+    /// The angle at A.
     pub alpha: f64,
+    /// The solid angle (Girard).
     pub area: f64,
     cos_c: f64,
     u_perp: V3,
@@ -82,6 +87,7 @@ impl SphericalTriangle {
         [clamp01(x1), clamp01(x2)]
     }
 
+    /// The density per unit solid angle.
     pub fn pdf(&self) -> f64 {
         if self.area > 0.0 {
             1.0 / self.area

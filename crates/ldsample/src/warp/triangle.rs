@@ -10,6 +10,7 @@ pub fn triangle(u: [f64; 2], a: V3, b: V3, c: V3) -> V3 {
     add(add(scale(a, 1.0 - su), scale(b, su * (1.0 - v))), scale(c, su * v))
 }
 
+/// The inverse of `triangle`.
 pub fn triangle_inverse(p: V3, a: V3, b: V3, c: V3) -> [f64; 2] {
     // barycentric coordinates by areas
     let n = cross(sub(b, a), sub(c, a));

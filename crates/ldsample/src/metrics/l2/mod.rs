@@ -17,7 +17,7 @@
 //! Fenwick tree over y-ranks of moment products gives each point's sum over its predecessors.
 //! Other d use the direct O(N^2 d) sum (`l2_direct`), in parallel, rows summed in a fixed order.
 
-pub mod direct;
+pub(crate) mod direct;
 pub mod kernel;
 
 pub use kernel::L2Kind;
@@ -27,7 +27,7 @@ use crate::metrics::check_points;
 use crate::util::dd::DD;
 use kernel::moment_values;
 
-/// The squared L2 discrepancy of n points in [0,1]^d.
+/// The squared L2 discrepancy of n points in `[0,1]^d`.
 pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let n = check_points(x, d)?;
     let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));

@@ -23,7 +23,10 @@ pub(crate) fn check_unit(points: &[f64]) -> Result<()> {
 /// D* in any dimension with the box that attains it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StarBox {
+    /// D*_N, in [0, 1].
     pub value: f64,
+    /// The upper corner of the extremal box.
     pub corner: Vec<f64>,
+    /// True when the box is closed and holds too many points.
     pub closed: bool,
 }

@@ -3,7 +3,7 @@
 use crate::error::{Error, Result};
 use crate::metrics::star::boxes::{check_unit, StarResult};
 
-/// Exact D* of n points in [0,1] (closed form over the sorted coordinates).
+/// Exact D* of n points in `[0,1]` (closed form over the sorted coordinates).
 pub fn star_1d(x: &[f64]) -> Result<StarResult> {
     check_unit(x)?;
     if x.is_empty() {

@@ -18,7 +18,7 @@ pub fn exact_star_cost(n: usize, d: usize) -> f64 {
 /// Work above which `star_exact` refuses and points to the threshold-accepting bound.
 pub const MAX_EXACT_STAR_COST: f64 = 2e11;
 
-/// Exact star discrepancy of n points in [0,1]^d. d = 1: the closed form; d = 2: the blocked
+/// Exact star discrepancy of n points in `[0,1]^d`. d = 1: the closed form; d = 2: the blocked
 /// sweep, O(N^1.5); d >= 3: a sweep over the last coordinate whose every stop is a weighted
 /// (d-1)-dimensional problem on the points below it, O(N^(d-1/2)) (3D: O(N^2.5), the class of
 /// Dobkin, Eppstein & Mitchell 1996).

@@ -10,7 +10,7 @@
 use crate::error::{Error, Result};
 use crate::metrics::star::boxes::{check_unit, StarResult};
 
-/// Exact D* of n points in [0,1]^2 given as row-major (x, y) pairs.
+/// Exact D* of n points in `[0,1]^2` given as row-major (x, y) pairs.
 pub fn star_2d(xy: &[f64]) -> Result<StarResult> {
     if xy.len() % 2 != 0 || xy.is_empty() {
         return Err(Error::invalid(format!("2D star discrepancy needs (n, 2) points, n >= 1; got {} values", xy.len())));
