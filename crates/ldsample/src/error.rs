@@ -4,6 +4,12 @@ use std::fmt;
 
 /// Why a request was refused. The message is meant for a person and names the limit.
 #[derive(Debug, Clone, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// let e = ldsample::points("sobol", 4, 0, "none", None, &ldsample::Params::new()).unwrap_err();
+/// assert!(e.message().contains("d must be >= 1"));
+/// ```
 pub enum Error {
     /// A parameter value outside what the generator accepts.
     InvalidArgument(String),

@@ -12,6 +12,13 @@ use crate::arith::factor;
 
 /// A polynomial over GF(2).
 #[derive(Clone, PartialEq, Eq, Debug, Default)]
+///
+/// # Example
+/// ```
+/// use ldsample::arith::gf2::Poly;
+/// let f = Poly::from_exponents(&[4, 1, 0]); // x^4 + x + 1
+/// assert_eq!(f.degree(), Some(4));
+/// ```
 pub struct Poly {
     w: Vec<u64>,
 }

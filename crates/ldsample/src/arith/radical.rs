@@ -44,6 +44,12 @@ pub fn first_primes(d: usize, who: &str) -> Result<&'static [u32]> {
 
 /// The digit layout of one base: K digits and their integer weights b^{K-1-i}.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::arith::radical::{radical_inverse, Base};
+/// assert_eq!(radical_inverse(&Base::new(3), 5), 7.0 / 9.0); // 5 = 12_3 -> 0.21_3
+/// ```
 pub struct Base {
     /// The base.
     pub b: u32,

@@ -16,6 +16,13 @@ pub use points::check_points;
 
 /// What `evaluate` returns: the value, whether it is exact, and the extremal box if any.
 #[derive(Debug, Clone, PartialEq)]
+///
+/// # Example
+/// ```
+/// let e = ldsample::metrics::evaluate(&[0.25, 0.75], 1, "star", None, 0).unwrap();
+/// assert_eq!(e.value, 0.25);
+/// assert!(e.exact);
+/// ```
 pub struct Evaluation {
     /// D* or extreme discrepancy in [0, 1]; for the L2 kinds the squared discrepancy.
     pub value: f64,

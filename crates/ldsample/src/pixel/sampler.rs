@@ -61,6 +61,17 @@ enum PerPixel {
 
 /// A sampler for every pixel of one image; shared read-only by the render threads.
 #[derive(Debug)]
+///
+/// # Example
+/// ```
+/// use ldsample::pixel::{PixelSampler, SamplerSpec, Strategy};
+/// use ldsample::Params;
+/// let spec = SamplerSpec { name: "sobol".into(), scramble: "owen".into(), seed: 1, spp: 4, dims: 2,
+///                          strategy: Strategy::Scramble, params: Params::new(), tables: 16, table_xor: false };
+/// let s = PixelSampler::new(spec, 64).unwrap();
+/// let mut px = vec![0.0; 4 * 2];
+/// s.samples(10, 20, &mut px).unwrap(); // pixel (10, 20): its own Owen scramble
+/// ```
 pub struct PixelSampler {
     spec: SamplerSpec,
     width: usize,

@@ -6,6 +6,13 @@ use crate::util::hash::{hash3, purpose};
 
 /// A pixel strategy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// use ldsample::pixel::Strategy;
+/// assert_eq!(Strategy::parse("seed").unwrap(), Strategy::Scramble);
+/// assert!(Strategy::parse("tiles").is_err());
+/// ```
 pub enum Strategy {
     /// One pattern in every pixel (the paper's likely protocol, with its artifacts).
     Same,

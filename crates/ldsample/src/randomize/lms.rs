@@ -9,6 +9,17 @@ use crate::util::word::Word;
 /// LMS under `seed`: `scramble_matrices` transforms the direction numbers, `shift` is the
 /// digital shift added after them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// use ldsample::randomize::{Lms, Owen};
+/// use ldsample::seq::{sobol::Sobol, Scrambled};
+/// let lms = Lms::new(4);
+/// let s = Scrambled::new(Sobol::<u32>::new(2).unwrap().with_lms(&lms), lms.shift());
+/// let mut rows = vec![0u32; 2 * 2];
+/// s.fill(0, &mut rows).unwrap();
+/// let _ = Owen::new(0);
+/// ```
 pub struct Lms {
     seed: u64,
 }

@@ -9,6 +9,16 @@ use crate::util::word::Word;
 
 /// The index shuffle under `seed`, keyed by `hash2(seed, SHUFFLE)`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// use ldsample::randomize::NestedShuffle;
+/// let s = NestedShuffle::new(3);
+/// // the first 4 indices map onto a 4-aligned block of the same size
+/// let mut b: Vec<u64> = (0..4).map(|i| s.apply::<u32>(i) >> 2).collect();
+/// b.dedup();
+/// assert_eq!(b.len(), 1);
+/// ```
 pub struct NestedShuffle {
     key: u64,
 }

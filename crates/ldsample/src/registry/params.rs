@@ -6,6 +6,15 @@ use std::collections::BTreeMap;
 
 /// A parameter value as given by a caller.
 #[derive(Debug, Clone, PartialEq)]
+///
+/// # Example
+/// ```
+/// use ldsample::{Generator, Params, Value};
+/// let mut p = Params::new();
+/// p.insert("bits".into(), Value::Int(64));
+/// let g = Generator::new("sobol", 2, "none", None, None, &p).unwrap();
+/// assert_eq!(g.capacity(), 1u128 << 64);
+/// ```
 pub enum Value {
     /// An integer.
     Int(i64),

@@ -28,6 +28,13 @@ pub trait Scene: Sync + Send {
 /// at W = 512 the local frequency r / W reaches Nyquist at the edge midpoints and exceeds it in
 /// the corners (NOTES 3).
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::render::scene::{Scene, ZonePlate};
+/// let z = ZonePlate { width: 64, height: 64 };
+/// assert!((z.eval(32.0, 32.0, &[]) - 1.0).abs() < 1e-12); // white at the centre
+/// ```
 pub struct ZonePlate {
     /// Image width in pixels.
     pub width: usize,

@@ -104,6 +104,13 @@ pub fn min_distance2(n: u64, g: u64) -> u128 {
 
 /// A 2D figure of merit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+///
+/// # Example
+/// ```
+/// use ldsample::search::lattice::{search_2d, Criterion};
+/// let best = search_2d(16, Criterion::Star, 1, &|_, _| {}).unwrap();
+/// assert_eq!(best[0].z, vec![1, 7]);
+/// ```
 pub enum Criterion {
     /// Zaremba's index (maximise).
     Zaremba,

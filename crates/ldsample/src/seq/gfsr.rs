@@ -346,6 +346,16 @@ fn k_distributed_offsets(m: &Modulus, l: usize, k: usize, v: usize, delay: u64, 
 /// Points from a GFSR stream: non-overlapping d-tuples (U_{dn}, ..., U_{dn+d-1}), optionally
 /// served from a precomputed lookup table of the first rows (the paper's Table 6).
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::gfsr::{Gfsr, GfsrPoints, Init};
+/// let g = Gfsr::<u32>::new(98, 27, &Init::LewisPayne { delay: 9800, discard: 490000 }, None).unwrap();
+/// let pts = GfsrPoints::new(g, 2, None);
+/// let mut rows = vec![0u32; 3 * 2];
+/// pts.fill(0, &mut rows);
+/// assert_eq!(rows[5], pts.word(2, 1)); // random access equals the run
+/// ```
 pub struct GfsrPoints<W: Word> {
     gen: Gfsr<W>,
     d: usize,

@@ -64,6 +64,14 @@ pub const PRESETS: [Preset; 4] = [
 
 /// A built full-period set.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{gfsr_set::{GfsrSet, Mode}, DigitalSequence};
+/// let s = GfsrSet::new(0b1_0011, Mode::Gfsr { delay: 2 }, None, 2).unwrap(); // x^4 + x + 1
+/// assert_eq!(s.size(), 16);
+/// assert_eq!(DigitalSequence::word(&s, 0, 0), 0); // point 0 is the origin
+/// ```
 pub struct GfsrSet {
     m: usize,
     bits: u32,

@@ -14,6 +14,17 @@ use crate::util::word::FromUnit;
 /// The Halton sequence (fraction = None) or the Hammersley set (fraction = Some(N): dimension
 /// 0 is n/N), with one radical-inverse randomization.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::randomize::RadicalKind;
+/// use ldsample::seq::{halton::Halton, Sequence};
+/// let h = Halton::halton(2, RadicalKind::None, 0).unwrap();
+/// assert_eq!(h.value(3, 1), 1.0 / 9.0); // phi_3(3) = 1/9
+/// let mut rows = vec![0.0f64; 4 * 2];
+/// Sequence::fill(&h, 0, &mut rows).unwrap();
+/// assert_eq!(rows[3 * 2 + 1], 1.0 / 9.0);
+/// ```
 pub struct Halton {
     name: &'static str,
     d: usize,

@@ -24,6 +24,13 @@ pub const MAX_N: u64 = 1 << 53;
 
 /// An N-point rank-1 lattice, optionally shifted modulo 1.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{lattice::Lattice, Sequence};
+/// let l = Lattice::new(8, vec![1, 3], None).unwrap();
+/// assert_eq!(l.value(3, 1), 1.0 / 8.0); // 3 * 3 mod 8 = 1
+/// ```
 pub struct Lattice {
     n: u64,
     z: Vec<u64>,
@@ -147,6 +154,13 @@ pub const KUO_BITS: u32 = 20;
 /// An extensible rank-1 lattice sequence: point i is {phi_2(i) z}, phi_2 the base-2 radical
 /// inverse with `bits` digits, so the first 2^k points are the 2^k-point lattice for each k.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{lattice::LatticeSequence, Sequence};
+/// let s = LatticeSequence::new(vec![1, 5], 4, None).unwrap();
+/// assert_eq!(s.value(1, 0), 0.5); // phi_2(1) = 1/2
+/// ```
 pub struct LatticeSequence {
     z: Vec<u64>,
     bits: u32,

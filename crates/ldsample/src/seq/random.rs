@@ -11,6 +11,13 @@ use crate::seq::Sequence;
 
 /// Independent uniform points from PCG64: coordinate j of point i is output i*d + j.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{random::Random, Sequence};
+/// let r = Random { d: 3, seed: 1 };
+/// assert!((0.0..1.0).contains(&r.value(1_000_000_000, 2))); // any index, O(log n)
+/// ```
 pub struct Random {
     /// Dimensions.
     pub d: usize,
@@ -41,6 +48,12 @@ impl Random {
 /// The ANSI C (X3.159-1989) example `rand()`: next = next * 1103515245 + 12345 (mod 2^32),
 /// output (next / 65536) mod 32768. `srand(seed)` sets next = seed; C's default seed is 1.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::random::AnsiRand;
+/// assert_eq!(AnsiRand { d: 1, seed: 1 }.word(0, 0), 16838); // the C standard's first rand()
+/// ```
 pub struct AnsiRand {
     /// Dimensions.
     pub d: usize,

@@ -23,6 +23,14 @@ pub fn in_stratum(a: u64, u: f64, k: u64) -> f64 {
 
 /// One uniform point in each cell of a k^d grid (N = k^d); cell n has digits n = sum a_j k^j.
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{stratified::Jittered, Sequence};
+/// let j = Jittered::new(16, 2, 7).unwrap(); // a 4 x 4 grid
+/// let x = j.value(5, 0);
+/// assert!((0.25..0.5).contains(&x)); // cell 5 has column 1
+/// ```
 pub struct Jittered {
     /// Dimensions.
     pub d: usize,
@@ -75,6 +83,15 @@ impl Jittered {
 /// N-rooks / Latin hypercube: in every dimension one point per 1/N stratum, strata paired by
 /// an independent random permutation per dimension (Shirley 1991; McKay et al. 1979).
 #[derive(Debug, Clone)]
+///
+/// # Example
+/// ```
+/// use ldsample::seq::{stratified::NRooks, Sequence};
+/// let r = NRooks::new(10, 2, 3).unwrap();
+/// let mut strata: Vec<usize> = (0..10).map(|i| (r.value(i, 1) * 10.0) as usize).collect();
+/// strata.sort();
+/// assert_eq!(strata, (0..10).collect::<Vec<_>>()); // one point per stratum
+/// ```
 pub struct NRooks {
     /// Dimensions.
     pub d: usize,

@@ -27,6 +27,14 @@ use std::f64::consts::PI;
 
 /// What a warp is, for the by-name edge (bindings and CLI).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// let (out, d) = ldsample::warp::apply("uniform-sphere", &[0.5, 0.25], &[], false).unwrap();
+/// assert_eq!(d, 3);
+/// let pdf = ldsample::warp::pdf("uniform-sphere", &out, &[]).unwrap();
+/// assert_eq!(pdf[0], 1.0 / (4.0 * std::f64::consts::PI));
+/// ```
 pub struct WarpInfo {
     /// The warp's name.
     pub name: &'static str,

@@ -6,6 +6,16 @@ use std::f64::consts::PI;
 
 /// A spherical triangle with unit vertices, its angles and area (Girard).
 #[derive(Debug, Clone, Copy)]
+///
+/// # Example
+/// ```
+/// use ldsample::warp::SphericalTriangle;
+/// let t = SphericalTriangle::new([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+/// assert!((t.area - std::f64::consts::FRAC_PI_2).abs() < 1e-12); // one octant
+/// let d = t.sample([0.3, 0.6]);
+/// let u = t.inverse(d);
+/// assert!((u[0] - 0.3).abs() < 1e-9 && (u[1] - 0.6).abs() < 1e-9);
+/// ```
 pub struct SphericalTriangle {
     /// Vertex A (unit).
     pub a: V3,

@@ -7,6 +7,13 @@ use crate::util::dd::DD;
 
 /// Which L2 discrepancy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// # Example
+/// ```
+/// use ldsample::metrics::l2::{l2_squared, L2Kind};
+/// let v = l2_squared(&[0.5], 1, L2Kind::Centered).unwrap();
+/// assert!(v > 0.0 && v < 0.1);
+/// ```
 pub enum L2Kind {
     /// L2-star (Warnock 1972).
     Star,

@@ -22,6 +22,12 @@ pub(crate) fn check_unit(points: &[f64]) -> Result<()> {
 
 /// D* in any dimension with the box that attains it.
 #[derive(Debug, Clone, PartialEq)]
+///
+/// # Example
+/// ```
+/// let b = ldsample::metrics::star::star_exact(&[0.5, 0.5, 0.5], 3).unwrap();
+/// assert_eq!(b.value, 0.875); // the closed box [0, 1/2]^3 holds the point: 1 - 1/8
+/// ```
 pub struct StarBox {
     /// D*_N, in [0, 1].
     pub value: f64,
