@@ -66,11 +66,17 @@ impl Halton {
         };
         let empty = CranleyPatterson::from_shifts(Vec::new());
         let h = Halton { name, d, fraction, bases, kind, perms: Vec::new(), tables: plain_tables, owen_keys: Vec::new(), keys: Vec::new(), shifts: empty };
-        Ok(h.reseeded(seed))
+        let mut h = h.reseeded(seed);
+        if kind == RadicalKind::DigitPermutation {
+            // a generator built for bulk fills gets its permuted low-digit tables up front
+            h.tables = h.bases.iter().enumerate().map(|(j, b)| LowTable::new(b, h.perms.get(j))).collect();
+        }
+        Ok(h)
     }
 
     /// The same construction under another seed: only the keyed parts are rebuilt (the bases
-    /// and the unpermuted digit tables are kept), so a per-pixel reseeding is cheap.
+    /// and the unpermuted digit tables are kept; permuted ones are not rebuilt, the fill then
+    /// steps an odometer instead), so a per-pixel reseeding is cheap. Bit-identical (tested).
     pub fn reseeded(&self, seed: u64) -> Self {
         let (d, fraction, kind) = (self.d, self.fraction, self.kind);
         let bases = &self.bases;
@@ -85,7 +91,7 @@ impl Halton {
         let shifts = CranleyPatterson::with_purpose(seed, d, purpose::CRANLEY_PATTERSON_RADICAL);
         let tables = match kind {
             RadicalKind::Owen => Vec::new(),
-            RadicalKind::DigitPermutation => bases.iter().enumerate().map(|(j, b)| LowTable::new(b, perms.get(j))).collect(),
+            RadicalKind::DigitPermutation => Vec::new(),
             _ => self.tables.clone(),
         };
         let owen_keys = if kind == RadicalKind::Owen {
@@ -152,7 +158,20 @@ impl Halton {
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn fill_column<T: FromUnit>(&self, base: &Base, j: usize, first: u64, col: &mut [T], d: usize, m: usize, shift: Option<f64>) {
-        let table = &self.tables[j];
+        let Some(table) = self.tables.get(j) else {
+            // no low-digit table (a reseeded per-pixel copy): one odometer, stepped per row,
+            // gives the same integer numerators
+            let mut o = Odometer::new(base, self.perms.get(j), first);
+            for o_out in col.iter_mut().step_by(d).take(m) {
+                let x = o.value();
+                *o_out = T::from_unit(match shift {
+                    None => x,
+                    Some(s) => toroidal_shift(x, s),
+                });
+                o.step();
+            }
+            return;
+        };
         let mut high = Odometer::from_position(base, self.perms.get(j), first / table.size, table.k);
         let mut low = (first % table.size) as usize;
         let mut hr = high.numerator();
@@ -309,5 +328,27 @@ mod tests {
         assert!(h.fill(0, &mut out).is_err());
         let mut out = vec![0.0; 10];
         assert!(h.fill(5, &mut out).is_ok());
+    }
+
+    /// A reseeded copy (odometer path, no permuted tables) equals a fresh build (tables) over
+    /// long runs from any start, in every randomization.
+    #[test]
+    fn reseeded_equals_fresh_over_long_runs() {
+        for kind in [RadicalKind::None, RadicalKind::DigitPermutation, RadicalKind::Owen, RadicalKind::CranleyPatterson] {
+            let template = Halton::halton(6, kind, 1).unwrap();
+            let fresh = Halton::halton(6, kind, 99).unwrap();
+            let again = template.reseeded(99);
+            for start in [0u64, 1, 1023, 1024, 59_048, 1 << 31] {
+                let (mut a, mut b) = (vec![0.0f64; 3000 * 6], vec![0.0f64; 3000 * 6]);
+                fresh.fill(start, &mut a).unwrap();
+                again.fill(start, &mut b).unwrap();
+                assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()), "{kind:?} start={start}");
+            }
+        }
+        let h = Halton::hammersley(4096, 3, RadicalKind::DigitPermutation, 3).unwrap();
+        let (mut a, mut b) = (vec![0.0f64; 4096 * 3], vec![0.0f64; 4096 * 3]);
+        Halton::hammersley(4096, 3, RadicalKind::DigitPermutation, 8).unwrap().fill(0, &mut a).unwrap();
+        h.reseeded(8).fill(0, &mut b).unwrap();
+        assert_eq!(a, b);
     }
 }
