@@ -9,6 +9,9 @@ from typing import Sequence
 
 import numpy as np
 
+from .metrics import METHODS
+from .rendering import SCENES, STRATEGIES
+
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, no usage dump
@@ -284,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'")
     s.add_argument("file")
     s.add_argument("--method", default="star",
-                   choices=["star", "star-bound", "extreme", "l2-star", "centered", "wraparound", "mixture", "symmetric"])
+                   choices=list(METHODS))
     g2 = s.add_mutually_exclusive_group()
     g2.add_argument("--normalized", action="store_true", help="D in [0, 1] (default)")
     g2.add_argument("--count", action="store_true", help="the count form N * D (star-type methods)")
@@ -307,10 +310,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_spectrum)
 
     s = sub.add_parser("render", help="render the zone plate, the test scene or the soft-shadow light scene, and measure its error")
-    s.add_argument("scene", choices=["zoneplate", "scene", "light"])
+    s.add_argument("scene", choices=list(SCENES))
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--strategy", default="same", choices=["same", "shift", "scramble", "global", "stream", "table"])
+    s.add_argument("--strategy", default="same", choices=list(STRATEGIES))
     s.add_argument("--tables", type=_pos_int, default=16, help="table strategy: patterns K")
     s.add_argument("--table-xor", action="store_true", help="table strategy: per-pixel XOR scramble on top")
     s.add_argument("--spp", type=_pos_int, required=True)

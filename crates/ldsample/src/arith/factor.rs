@@ -6,6 +6,7 @@
 //! Lucas-Lehmer test says so (the Mersenne exponents 521, 607, 1279, 2281, ...). Any other
 //! value beyond 2^127 is reported as out of reach rather than guessed.
 
+use crate::arith::intmath;
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
@@ -96,13 +97,6 @@ pub fn is_prime(n: u128) -> bool {
     true
 }
 
-fn gcd(mut a: u128, mut b: u128) -> u128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
-}
-
 /// Full 128 x 128 -> 256-bit product as (high, low).
 fn wide_mul(a: u128, b: u128) -> (u128, u128) {
     let (a1, a0) = (a >> 64, a & u64::MAX as u128);
@@ -179,7 +173,7 @@ fn rho_with(n: u128, mul: impl Fn(u128, u128) -> u128) -> u128 {
                     y = f(y);
                     q = mul(q, x.abs_diff(y));
                 }
-                g = gcd(q, n);
+                g = intmath::gcd(q, n);
                 k += 128;
             }
             r *= 2;
@@ -187,7 +181,7 @@ fn rho_with(n: u128, mul: impl Fn(u128, u128) -> u128) -> u128 {
         if g == n {
             loop {
                 ys = f(ys);
-                g = gcd(x.abs_diff(ys), n);
+                g = intmath::gcd(x.abs_diff(ys), n);
                 if g > 1 {
                     break;
                 }
@@ -439,6 +433,31 @@ pub fn mersenne_quotient_bits(p: usize, r: &MersenneFactor) -> Vec<bool> {
             q.split_off(first)
         }
     }
+}
+
+/// Whether n is prime (deterministic Miller-Rabin below 2^64).
+pub fn is_prime_u64(n: u64) -> bool {
+    is_prime(n as u128)
+}
+
+/// A primitive root modulo the prime n.
+pub fn primitive_root(n: u64) -> u64 {
+    if n == 2 {
+        return 1;
+    }
+    let f = distinct_prime_factors_u64(n - 1);
+    let pow = |b: u64, mut e: u64| {
+        let (mut r, mut b) = (1u128, b as u128);
+        while e > 0 {
+            if e & 1 == 1 {
+                r = r * b % n as u128;
+            }
+            b = b * b % n as u128;
+            e >>= 1;
+        }
+        r as u64
+    };
+    (2..n).find(|&g| f.iter().all(|&q| pow(g, (n - 1) / q) != 1)).expect("a prime has a primitive root")
 }
 
 #[cfg(test)]

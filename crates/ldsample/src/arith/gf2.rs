@@ -416,19 +416,12 @@ mod tests {
             }
             // phi(2^m - 1) / m primitive polynomials
             let n = (1u64 << m) - 1;
-            let phi = (1..=n).filter(|&k| gcd(k, n) == 1).count();
+            let phi = (1..=n).filter(|&k| crate::arith::intmath::gcd(k, n) == 1).count();
             assert_eq!(count, phi / m, "degree {m}");
             assert_eq!(primitive_polynomials(m).unwrap().len(), phi / m);
         }
     }
 
-    fn gcd(a: u64, b: u64) -> u64 {
-        if b == 0 {
-            a
-        } else {
-            gcd(b, a % b)
-        }
-    }
 
     #[test]
     fn known_trinomials() {

@@ -5,7 +5,7 @@
 //! Sources: Zaremba 1966; Niederreiter 1992 (CBMS-NSF 63) ch. 5; Sloan & Joe, *Lattice Methods
 //! for Multiple Integration* (1994).
 
-use crate::arith::{fft, intmath};
+use crate::arith::{factor, fft, intmath};
 use crate::error::{Error, Result};
 use crate::seq::lattice::korobov_vector;
 use std::collections::HashMap;
@@ -289,7 +289,7 @@ pub fn search_cbc(n: u64, d: usize) -> Result<Scored> {
     if n < 2 || d == 0 {
         return Err(Error::invalid(format!("cbc: need N >= 2 and d >= 1; got N={n}, d={d}")));
     }
-    let prime = intmath::is_prime_u64(n);
+    let prime = factor::is_prime_u64(n);
     if !prime && n as u128 * n as u128 * d as u128 > MAX_SEARCH_WORK {
         return Err(Error::too_large(format!("cbc: composite N = {n} needs the direct O(N^2 d) scan, above the budget; use a prime N for the fast construction")));
     }
@@ -301,7 +301,7 @@ pub fn search_cbc(n: u64, d: usize) -> Result<Scored> {
     let mut prod = w.clone();
     let mut z = vec![1u64];
     if prime && n > 2 {
-        let g = intmath::primitive_root(n);
+        let g = factor::primitive_root(n);
         let m = (n - 1) as usize;
         // powers g^c mod N and the inverse-power order g^{-b}
         let mut gp = vec![0u64; m];
