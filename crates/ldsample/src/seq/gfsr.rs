@@ -143,6 +143,7 @@ impl<W: Word> Gfsr<W> {
             }
             Init::LewisPayne { delay, discard } => {
                 let offs: Vec<u128> = (0..l).map(|j| *discard as u128 + j as u128 * *delay as u128).collect();
+                check_independent(&modulus, &offs[..l.min(p)], p, *delay)?;
                 (words_from_offsets::<W>(&modulus, &fill, &offs, p), Some(offs))
             }
             Init::FushimiTezuka { k, resolution, delay, discard } => {
@@ -250,6 +251,21 @@ impl<W: Word> Gfsr<W> {
 }
 
 /// Word i has bit column j (most significant first) equal to a_{o_j + i}, i < p.
+/// Refuses column offsets whose bit columns are linearly dependent (the first min(L, p) of
+/// them): dependent columns repeat or cancel each other, so the words stop being uniform (a
+/// delay of 0 mod 2^p - 1 makes every column equal: points (0, 0) or (0.99.., 0.99..)).
+fn check_independent(m: &Modulus, offs: &[u128], p: usize, delay: u64) -> Result<()> {
+    let mut basis = Basis::new(p);
+    for (j, &o) in offs.iter().enumerate() {
+        if !basis.insert(&m.x_pow(o)) {
+            return Err(Error::invalid(format!(
+                "gfsr: delay = {delay} makes bit column {j} a combination of the columns before it (every column is the m-sequence at offset discard + j delay, and these offsets are linearly dependent modulo x^p + x^q + 1, e.g. delay = 0 mod 2^p - 1); choose another delay (the classic is 100 p)"
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn words_from_offsets<W: Word>(m: &Modulus, fill: &Poly, offs: &[u128], p: usize) -> Vec<W> {
     let l = W::BITS as usize;
     let mut w = vec![W::default(); p];
@@ -531,5 +547,17 @@ mod tests {
                 assert_eq!(equi, kk <= k, "delay {delay} k {kk} (diagnostic {k})");
             }
         }
+    }
+
+    /// Regression (issue 12): delay = 0 (or any delay = 0 mod 2^p - 1) made every bit column
+    /// equal and was accepted, giving points (0, 0) or (0.99.., 0.99..). It is refused now.
+    #[test]
+    fn dependent_columns_are_refused() {
+        for delay in [0u64, 127, 254] {
+            let e = Gfsr::<u32>::new(7, 1, &Init::LewisPayne { delay, discard: 0 }, None).unwrap_err();
+            assert!(e.message().contains("linearly dependent"), "{e}");
+        }
+        assert!(Gfsr::<u32>::new(98, 27, &Init::LewisPayne { delay: 0, discard: 490_000 }, None).is_err());
+        assert!(Gfsr::<u32>::new(7, 1, &Init::LewisPayne { delay: 3, discard: 0 }, None).is_ok());
     }
 }

@@ -130,7 +130,8 @@ pub(crate) mod tests {
             let x: Vec<f64> = (0..d * 9).map(|_| g.next_f64()).collect();
             assert!((star_exact(&x, d).unwrap().value - brute_nd(&x, d)).abs() < 1e-15);
         }
-        assert!(star_exact(&vec![0.5; 6 * 100_000], 6).unwrap_err().message().contains("star-bound"));
+        let distinct: Vec<f64> = (0..6 * 100_000u64).map(|i| ((i * 7919) % 600_007) as f64 / 600_007.0).collect();
+        assert!(star_exact(&distinct, 6).unwrap_err().message().contains("star-bound"));
     }
 
     /// The d >= 3 recursion without any pruning: every stop swept.
@@ -179,5 +180,22 @@ pub(crate) mod tests {
         assert!(star_1d(&[1.5]).is_err());
         assert!(star_2d(&[0.5, f64::NAN]).is_err());
     }
-}
 
+    /// Regression (issue 12): one point in d = 25..3000 dimensions ran for ever or overflowed
+    /// the stack, because the guard priced N^(d - 1/2) = 1 for N = 1. The bound now prices the
+    /// (N + 1)^(d - 2) stops the sweeps really make, and refuses at once.
+    #[test]
+    fn the_cost_guard_bounds_the_real_work_for_small_n() {
+        for d in [40usize, 64, 3000, 100_000] {
+            let t = std::time::Instant::now();
+            let e = star_exact(&vec![0.5; d], d).unwrap_err();
+            assert!(e.message().contains("star-bound"), "{e}");
+            assert!(t.elapsed().as_secs_f64() < 5.0);
+        }
+        // what is affordable still runs, and is right: one point at 0.5 in d dims
+        let v = star_exact(&vec![0.5; 16], 16).unwrap().value;
+        assert_eq!(v, 1.0 - 0.5f64.powi(16));
+        assert!(exact_star_cost(1, 40) > MAX_EXACT_STAR_COST);
+        assert!(exact_star_cost(4096, 3) < MAX_EXACT_STAR_COST);
+    }
+}

@@ -7,11 +7,18 @@ use crate::metrics::star::boxes::StarBox;
 use crate::metrics::star::d1::star_1d;
 use crate::metrics::star::sweep::star_2d;
 
-/// Elementary operations an exact star discrepancy costs, roughly (N^(d - 1/2) for d >= 2).
+/// Elementary operations an exact star discrepancy of n points in d dimensions costs at most:
+/// the 2D sweep (2 N^1.5) at every combination of stops of the d - 2 outer sweeps, each of
+/// which stops at most N + 1 times (the distinct values and 1). For large N that is the
+/// familiar N^(d - 1/2); for small N it is the (N + 1)^(d - 2) that a single point in many
+/// dimensions really costs (measured: one point in d = 26 takes 10 s here).
 pub fn exact_star_cost(n: usize, d: usize) -> f64 {
+    let nf = n as f64;
     match d {
-        1 => n as f64 * (n as f64).log2().max(1.0),
-        _ => 2.0 * (n as f64).powf(d as f64 - 0.5),
+        0 | 1 => nf * nf.log2().max(1.0),
+        // each 2D sweep also pays a fixed setup (allocation, sorting, scheduling) of about
+        // 4000 operations (measured), which dominates for tiny N
+        _ => (2.0 * nf.max(1.0).powf(1.5) + 4000.0) * (nf + 1.0).powi(d as i32 - 2),
     }
 }
 
@@ -24,10 +31,12 @@ pub const MAX_EXACT_STAR_COST: f64 = 2e11;
 /// Dobkin, Eppstein & Mitchell 1996).
 pub fn star_exact(x: &[f64], d: usize) -> Result<StarBox> {
     let n = crate::metrics::points::check_points(x, d)?;
+    // the bound also caps the recursion depth (d - 2 levels): with N >= 1 every level at least
+    // doubles the work, so d stays below about 40 and the stack stays small
     let cost = exact_star_cost(n, d);
     if cost > MAX_EXACT_STAR_COST {
         return Err(Error::too_large(format!(
-            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-bound' (threshold accepting: a certified lower bound)"
+            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-bound' (threshold accepting: a certified lower bound), or fewer points or dimensions"
         )));
     }
     match d {
