@@ -34,3 +34,17 @@ def test_gfsr_with_dependent_columns_is_refused():
         ldsample.points("gfsr", 4, 2, delay=0)
     with pytest.raises(ValueError, match="linearly dependent"):
         ldsample.points("gfsr", 4, 2, preset="lewis-payne", delay=0)
+
+
+def test_a_huge_thread_count_is_a_clear_error_not_a_panic():
+    """RAYON_NUM_THREADS=100000 spun for a minute, then printed a rayon panic and backtrace."""
+    env = dict(__import__("os").environ, RAYON_NUM_THREADS="100000")
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "lattice", "-n", "64"], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert "RAYON_NUM_THREADS" in r.stderr and "panicked" not in r.stderr and "Traceback" not in r.stderr
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "reproduce", "--tiny", "--jobs", "100000", "--out", "/tmp/never"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "too many" in r.stderr and "panicked" not in r.stderr
+    with pytest.raises(ValueError, match="too many"):
+        ldsample.points("sobol", 4, 2, workers=100000)

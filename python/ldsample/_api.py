@@ -59,7 +59,12 @@ def check_workers(workers: Any) -> int | None:
     """SciPy's convention: None or -1 means all cores, else a positive count."""
     if workers is None or workers == -1:
         return None
-    return check_int(workers, "workers", 1)
+    from ._core import MAX_WORKERS
+
+    w = check_int(workers, "workers", 1)
+    if w > MAX_WORKERS:
+        raise ValueError(f"workers = {w} is too many; allowed 1..{MAX_WORKERS}, or None / -1 for all cores")
+    return w
 
 
 def check_scramble(scramble: Any) -> str:

@@ -215,6 +215,10 @@ def cmd_reproduce(a: argparse.Namespace) -> None:
     import os
 
     if a.jobs is not None:
+        from ._core import MAX_WORKERS
+
+        if a.jobs > MAX_WORKERS:
+            raise ValueError(f"--jobs {a.jobs} is too many; allowed 1..{MAX_WORKERS}")
         # the worker pool starts with the first parallel call, so this must come before any
         os.environ["RAYON_NUM_THREADS"] = str(a.jobs)
     from . import reproduce

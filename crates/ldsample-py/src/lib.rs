@@ -54,6 +54,7 @@ impl Generator {
     #[new]
     #[pyo3(signature = (name, d, scramble="none", seed=None, size=None, params=None))]
     fn new(name: &str, d: usize, scramble: &str, seed: Option<u64>, size: Option<u64>, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        ldsample::runtime::check_pool().map_err(to_py)?;
         let p = to_params(params)?;
         let inner = CoreGenerator::new(name, d, scramble, seed, size, &p).map_err(to_py)?;
         Ok(Generator { inner })
@@ -146,9 +147,10 @@ fn progress_fn(cb: Option<PyObject>) -> impl Fn(usize, usize) + Sync {
 #[pyfunction]
 #[pyo3(signature = (n, criterion="p2", d=2, keep=10, method=None, progress=None))]
 fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize, method: Option<&str>, progress: Option<PyObject>) -> PyResult<Vec<(Vec<u64>, f64)>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let (criterion, method) = (criterion.to_string(), method.map(str::to_string));
     let prog = progress_fn(progress);
-    let r = py.allow_threads(move || ldsample::search::lattice::search(n, &criterion, d, keep, method.as_deref(), &prog));
+    let r = py.allow_threads(move || with_workers(None, || ldsample::search::lattice::search(n, &criterion, d, keep, method.as_deref(), &prog))).map_err(to_py)?;
     Ok(r.map_err(to_py)?.into_iter().map(|s| (s.z, s.value)).collect())
 }
 
@@ -157,6 +159,7 @@ fn search_lattice(py: Python<'_>, n: u64, criterion: &str, d: usize, keep: usize
 #[pyfunction]
 #[pyo3(signature = (m, mode="gfsr", bits=None, keep=10, progress=None))]
 fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: usize, progress: Option<PyObject>) -> PyResult<Vec<(u64, &'static str, u64, f64)>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     use ldsample::search::gfsr::{search, SearchMode};
     use ldsample::seq::gfsr_set::Mode;
     let sm = match mode {
@@ -165,7 +168,7 @@ fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: us
         other => return Err(PyValueError::new_err(format!("unknown gfsr search mode '{other}'; allowed: gfsr, tausworthe"))),
     };
     let prog = progress_fn(progress);
-    let r = py.allow_threads(move || search(m, sm, bits, keep, &prog)).map_err(to_py)?;
+    let r = py.allow_threads(move || with_workers(None, || search(m, sm, bits, keep, &prog))).map_err(to_py)?.map_err(to_py)?;
     Ok(r.into_iter()
         .map(|c| match c.mode {
             Mode::Gfsr { delay } => (c.poly, "gfsr", delay, c.star),
@@ -185,6 +188,7 @@ fn discrepancy(
     seed: u64,
     workers: Option<usize>,
 ) -> PyResult<(f64, bool, Vec<f64>, Option<bool>)> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     let d = a.ncols();
     let flat: Vec<f64> = a.iter().copied().collect();
@@ -213,6 +217,7 @@ fn pixel_discrepancy<'py>(
     params: Option<&Bound<'_, PyDict>>,
     workers: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let p = to_params(params)?;
     let st = ldsample::pixel::discrepancy::parse_strategy(strategy).map_err(to_py)?;
     let (name, scramble, method) = (name.to_string(), scramble.to_string(), method.to_string());
@@ -227,6 +232,7 @@ fn pixel_discrepancy<'py>(
 #[pyfunction]
 #[pyo3(signature = (x, size, workers=None))]
 fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: usize, workers: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     if a.ncols() != 2 {
         return Err(PyValueError::new_err(format!("periodogram needs (n, 2) points; got d = {}", a.ncols())));
@@ -239,6 +245,7 @@ fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: 
 /// t-value of a base-2 digital net given as its 2^m points as uint32 words.
 #[pyfunction]
 fn t_value(py: Python<'_>, words: numpy::PyReadonlyArray2<'_, u32>, m: usize) -> PyResult<usize> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = words.as_array();
     let s = a.ncols();
     let flat: Vec<u32> = a.iter().copied().collect();
@@ -252,16 +259,18 @@ fn t_value(py: Python<'_>, words: numpy::PyReadonlyArray2<'_, u32>, m: usize) ->
 /// Minimum toroidal distance of (n, 2) or (n, 3) points.
 #[pyfunction]
 fn min_distance(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     let d = a.ncols();
     let flat: Vec<f64> = a.iter().copied().collect();
-    py.allow_threads(move || ldsample::metrics::distance::min_toroidal_distance(&flat, d)).map_err(to_py)
+    py.allow_threads(move || with_workers(None, || ldsample::metrics::distance::min_toroidal_distance(&flat, d))).map_err(to_py)?.map_err(to_py)
 }
 
 /// Squared L2 spherical-cap discrepancy of (n, 3) unit vectors.
 #[pyfunction]
 #[pyo3(signature = (x, workers=None))]
 fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers: Option<usize>) -> PyResult<f64> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     if a.ncols() != 3 {
         return Err(PyValueError::new_err(format!("cap discrepancy needs (n, 3) unit vectors; got d = {}", a.ncols())));
@@ -290,6 +299,7 @@ fn render<'py>(
     tables: usize,
     table_xor: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, u64, usize)> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     use ldsample::pixel::{SamplerSpec, Strategy};
     let p = to_params(params)?;
     let st = Strategy::parse(strategy).map_err(to_py)?;
@@ -305,11 +315,12 @@ fn render<'py>(
 /// The exact box-filtered zone plate (height, width).
 #[pyfunction]
 fn zoneplate_exact<'py>(py: Python<'py>, width: usize, height: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     if width == 0 || height == 0 || width > ldsample::render::MAX_SIZE || height > ldsample::render::MAX_SIZE {
         return Err(PyValueError::new_err(format!("image size must be 1..={} on each side; got {width} x {height}", ldsample::render::MAX_SIZE)));
     }
     let z = ldsample::render::scene::ZonePlate { width, height };
-    let r = py.allow_threads(|| ldsample::render::exact::zoneplate_reference(&z));
+    let r = py.allow_threads(|| with_workers(None, || ldsample::render::exact::zoneplate_reference(&z))).map_err(to_py)?;
     Ok(r.into_pyarray(py).reshape([height, width])?)
 }
 
@@ -317,6 +328,7 @@ fn zoneplate_exact<'py>(py: Python<'py>, width: usize, height: usize) -> PyResul
 #[pyfunction]
 #[pyo3(signature = (name, x, params, inverse=false, workers=None))]
 fn warp<'py>(py: Python<'py>, name: &str, x: numpy::PyReadonlyArray2<'_, f64>, params: Vec<f64>, inverse: bool, workers: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     let n = a.nrows();
     let flat: Vec<f64> = a.iter().copied().collect();
@@ -331,6 +343,7 @@ fn warp<'py>(py: Python<'py>, name: &str, x: numpy::PyReadonlyArray2<'_, f64>, p
 /// The measure (area or solid angle) of a warp's domain.
 #[pyfunction]
 fn warp_measure(name: &str, params: Vec<f64>) -> PyResult<f64> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     ldsample::warp::measure(name, &params).map_err(to_py)
 }
 
@@ -390,6 +403,7 @@ fn warps() -> Vec<(&'static str, Option<usize>, usize, &'static str)> {
 /// The density of a warp at the rows of p (its output space).
 #[pyfunction]
 fn warp_pdf<'py>(py: Python<'py>, name: &str, p: numpy::PyReadonlyArray2<'_, f64>, params: Vec<f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    ldsample::runtime::check_pool().map_err(to_py)?;
     let flat: Vec<f64> = p.as_array().iter().copied().collect();
     let v = ldsample::warp::pdf(name, &flat, &params).map_err(to_py)?;
     Ok(v.into_pyarray(py))
@@ -409,6 +423,9 @@ fn max_output_bytes() -> u64 {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    ldsample::runtime::quiet_panics();
+    let _ = ldsample::runtime::check_pool(); // builds the pool before rayon could read the environment
+    m.add("MAX_WORKERS", ldsample::runtime::MAX_WORKERS)?;
     m.add_class::<Generator>()?;
     m.add_function(wrap_pyfunction!(catalogue, m)?)?;
     m.add_function(wrap_pyfunction!(max_output_bytes, m)?)?;

@@ -60,6 +60,14 @@ pub use util::word::{FromUnit, FromWord, Word};
 pub mod runtime {
     pub use crate::util::alloc::zeroed;
     pub use crate::util::limits::{check_output, max_output_bytes};
-    pub use crate::util::parallel::with_workers;
+    pub use crate::util::parallel::{check_pool, with_workers, MAX_WORKERS};
+
+    /// Keeps panics quiet: they are caught and reported as errors, so the default hook's
+    /// `thread ... panicked at` lines would only confuse a user (LDSAMPLE_DEBUG=1 shows them).
+    pub fn quiet_panics() {
+        if std::env::var_os("LDSAMPLE_DEBUG").is_none() {
+            std::panic::set_hook(Box::new(|_| {}));
+        }
+    }
 }
 pub use registry::{catalogue, points, Generator, GeneratorInfo, Output, Params, Value};
