@@ -48,3 +48,20 @@ def test_a_huge_thread_count_is_a_clear_error_not_a_panic():
     assert r.returncode == 2 and "too many" in r.stderr and "panicked" not in r.stderr
     with pytest.raises(ValueError, match="too many"):
         ldsample.points("sobol", 4, 2, workers=100000)
+
+
+def test_counts_beyond_64_bits_are_a_clear_error():
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "sobol", "-n", "18446744073709551616"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "2**64 - 1" in r.stderr and "Traceback" not in r.stderr
+    with pytest.raises(ValueError, match="2\\*\\*64 - 1"):
+        ldsample.points("sobol", 2**64, 2)
+
+
+def test_zaremba_lattices_past_the_korobov_size_use_the_2d_search():
+    """N = 16384 with criterion=zaremba said 'zaremba is for 2D searches; in d = 2 ...'."""
+    x = ldsample.points("lattice", 16384, 2, criterion="zaremba")
+    g = int(round(x[1, 1] * 16384))
+    assert g == ldsample.search_lattice(16384, "zaremba")[0]["g"]
+    with pytest.raises(ValueError, match="drop method=cbc"):
+        ldsample.points("lattice", 64, 2, criterion="zaremba", method="cbc")

@@ -23,13 +23,16 @@ def generator_names() -> list[str]:
     return [g["name"] for g in _core.catalogue()]
 
 
-def check_int(value: Any, name: str, minimum: int = 0) -> int:
-    """An integer >= minimum, or a TypeError/ValueError naming the argument."""
+def check_int(value: Any, name: str, minimum: int = 0, maximum: int = 2**64 - 1) -> int:
+    """An integer in [minimum, maximum] (by default what the core's 64-bit counts can hold),
+    or a TypeError/ValueError naming the argument."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer; got {type(value).__name__} {value!r}")
     value = int(value)
     if value < minimum:
         raise ValueError(f"{name} must be >= {minimum}; got {value}")
+    if value > maximum:
+        raise ValueError(f"{name} must be <= {maximum}{' (2**64 - 1)' if maximum == 2**64 - 1 else ''}; got {value}")
     return value
 
 

@@ -154,8 +154,10 @@ fn lattice_vector(rd: &ParamReader<'_>, n: u64, d: usize) -> Result<Vec<u64>> {
         return Ok(vec![0; d]);
     }
     let criterion = Criterion::parse(rd.string("criterion")?.as_deref().unwrap_or("p2"))?;
+    // in 2D the default is the exhaustive search by `criterion`; in d > 2 Korobov while its
+    // O(N^2 d) cost is small, else CBC
     let method = rd.string("method")?.unwrap_or_else(|| {
-        if (n as u128) * (n as u128) * (d as u128) <= 400_000_000 {
+        if d <= 2 || (n as u128) * (n as u128) * (d as u128) <= 400_000_000 {
             "korobov".into()
         } else {
             "cbc".into()

@@ -359,10 +359,11 @@ pub fn cached_vector(n: u64, d: usize, criterion: Criterion, method: &str) -> Re
         best[..d].to_vec()
     } else {
         if criterion != Criterion::P2 {
-            return Err(Error::invalid(format!(
-                "lattice: criterion {} is for 2D searches; in d = {d} the searches use p2 (korobov or cbc)",
-                criterion.name()
-            )));
+            return Err(Error::invalid(if d <= 2 {
+                format!("lattice: method cbc searches by p2; criterion {} needs the exhaustive 2D search (drop method=cbc)", criterion.name())
+            } else {
+                format!("lattice: criterion {} is for exhaustive 2D searches; in d = {d} the searches use p2 (korobov or cbc)", criterion.name())
+            }));
         }
         match method {
             "korobov" => search_korobov(n, d, 1)?.remove(0).z,
