@@ -65,3 +65,18 @@ def test_zaremba_lattices_past_the_korobov_size_use_the_2d_search():
     assert g == ldsample.search_lattice(16384, "zaremba")[0]["g"]
     with pytest.raises(ValueError, match="drop method=cbc"):
         ldsample.points("lattice", 64, 2, criterion="zaremba", method="cbc")
+
+
+@pytest.mark.parametrize("method", ["centered", "wraparound", "mixture", "symmetric", "l2-star"])
+def test_l2_in_thousands_of_dimensions_is_finite_or_a_clear_error(method):
+    """NaN at d ~ 5000 for four kinds, and a garbage 2e-162 for l2-star (true value 1e-775)."""
+    for x in (np.full((10, 5000), 0.3), np.full((10, 800), 0.3), ldsample.points("random", 10, 1500, seed=1)):
+        try:
+            v = ldsample.discrepancy(x, method)
+        except ValueError as e:
+            assert "beyond the range of a double" in str(e)
+        else:
+            assert np.isfinite(v) and v > 0
+    # the exact value for identical points: 3^-d - 2 ((1 - x^2)/2)^d + (1 - x)^d
+    with pytest.raises(ValueError, match=r"10\^-774\.5"):
+        ldsample.discrepancy(np.full((10, 5000), 0.3), "l2-star")

@@ -123,6 +123,20 @@ impl L2Kind {
             L2Kind::Symmetric => [DD::new(2.0) - uu.scale(2.0 * s), DD::new(2.0 * s), z, z],
         }
     }
+    /// Whether the double-double sums of d-fold products may leave the double range: c0 = b^d
+    /// or a product of d kernel values (at most `k_max`, `g_max`) beyond 1e+-250.
+    pub(crate) fn range_risk(self, d: usize) -> bool {
+        let (b, g_max, k_max): (f64, f64, f64) = match self {
+            L2Kind::Star => (1.0 / 3.0, 0.5, 1.0),
+            L2Kind::Centered => (13.0 / 12.0, 1.125, 1.5),
+            L2Kind::Wraparound => (4.0 / 3.0, 4.0 / 3.0, 1.5),
+            L2Kind::Mixture => (19.0 / 12.0, 5.0 / 3.0, 1.875),
+            L2Kind::Symmetric => (4.0 / 3.0, 1.5, 2.0),
+        };
+        let worst = b.log10().abs().max(g_max.log10().abs()).max(k_max.log10().abs());
+        d as f64 * worst > 250.0
+    }
+
     /// The index of the lane-parallel form of the kernel in `direct` (tested equal to `k`).
     pub(crate) fn lane_form(self) -> u8 {
         match self {

@@ -30,6 +30,9 @@ use kernel::moment_values;
 /// The squared L2 discrepancy of n points in `[0,1]^d`.
 pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let n = check_points(x, d)?;
+    if kind.range_risk(d) {
+        return l2_squared_log(x, d, kind);
+    }
     let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));
     let pairs = match (d, kind) {
         (2, L2Kind::Star) if n >= 32 => pair_sum_star_2d(x),
@@ -48,6 +51,55 @@ pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let nf = n as f64;
     let d2 = kind.c0(d) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
     Ok(d2.to_f64())
+}
+
+/// The squared discrepancy in high dimensions, where c0 = b^d and the products of d kernel
+/// values leave the double range (NaN at d ~ 5000 before): every product is formed as a sum
+/// of logarithms, all terms are scaled by the largest before they are added (in
+/// double-double), and the result is scaled back. Relative accuracy about d * 1e-16, divided
+/// by the cancellation; a result beyond the double range is an error that gives its size.
+fn l2_squared_log(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
+    use rayon::prelude::*;
+    let n = x.len() / d;
+    let work = n as u128 * n as u128 * d as u128 / 2;
+    if work > 40_000_000_000 {
+        return Err(Error::too_large(format!("L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms, above 4e10")));
+    }
+    let ln = |v: f64| if v > 0.0 { v.ln() } else { f64::NEG_INFINITY };
+    let log_c0 = d as f64 * kind.c0(1).to_f64().ln();
+    let log_single: Vec<f64> = x.chunks_exact(d).map(|p| p.iter().map(|&v| ln(kind.g(v).to_f64())).sum()).collect();
+    // row i: log of prod_k K(x_ik, x_jk) for j <= i
+    let rows: Vec<Vec<f64>> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let pi = &x[i * d..(i + 1) * d];
+            (0..=i).map(|j| pi.iter().zip(&x[j * d..(j + 1) * d]).map(|(&u, &v)| ln(kind.k(u, v).to_f64())).sum()).collect()
+        })
+        .collect();
+    let nf = n as f64;
+    let top = rows.iter().flatten().copied().chain(log_single.iter().map(|&s| s + (2.0 / nf).ln() + nf.ln())).chain([log_c0]).fold(f64::NEG_INFINITY, f64::max);
+    let scaled = |l: f64| if l == f64::NEG_INFINITY { 0.0 } else { (l - top).exp() };
+    let mut pairs = DD::ZERO;
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &l) in row.iter().enumerate() {
+            let v = DD::new(scaled(l));
+            pairs = pairs + if j == i { v } else { v.scale(2.0) };
+        }
+    }
+    let single = log_single.iter().fold(DD::ZERO, |a, &l| a + DD::new(scaled(l)));
+    let m = DD::new(scaled(log_c0)) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
+    let mf = m.to_f64();
+    if mf <= 0.0 {
+        return Ok(0.0f64.max(mf * top.exp()));
+    }
+    let log10 = (mf.ln() + top) / std::f64::consts::LN_10;
+    if !(-307.0..308.0).contains(&log10) {
+        return Err(Error::too_large(format!(
+            "the squared {} discrepancy of these points in d = {d} is 10^{log10:.4}, beyond the range of a double (1e-308 to 1e308), so it cannot be returned as a float; compare sets by this exponent",
+            L2Kind::NAMES[kind.lane_form() as usize]
+        )));
+    }
+    Ok((mf.ln() + top).exp())
 }
 
 /// Warnock's pair sum in 2D in O(N log N) (Heinrich 1996): with the points sorted by x, point
@@ -208,6 +260,33 @@ mod tests {
                 let m = moment_values(v);
                 let via = kind.moments().iter().fold(DD::ZERO, |s, &a| s + c[a] * m[a]);
                 assert!((via - kind.k(u, v)).to_f64().abs() < 1e-30, "{kind:?} {u} {v}");
+            }
+        }
+    }
+
+    /// Regression (issue 12): NaN at d ~ 5000 (centered, wraparound, mixture, symmetric) and
+    /// an underflowed l2-star. Large d now goes through logarithms; where both paths work they
+    /// agree, and a value beyond the double range is an error, never NaN or a silent 0.
+    #[test]
+    fn high_dimensions_give_no_nan() {
+        let mut g = crate::util::pcg::Pcg64::new(12, 0);
+        for kind in [L2Kind::Star, L2Kind::Centered, L2Kind::Wraparound, L2Kind::Mixture, L2Kind::Symmetric] {
+            // near the switch the two paths must agree
+            let d = 300;
+            let x: Vec<f64> = (0..20 * d).map(|_| g.next_f64()).collect();
+            let direct = {
+                let n = 20.0;
+                let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));
+                (kind.c0(d) - single * (2.0 / n) + DD::ratio(1.0, n * n) * crate::metrics::l2::direct::pair_sum(&x, d, kind)).to_f64()
+            };
+            let logd = l2_squared_log(&x, d, kind).unwrap();
+            assert!(((logd - direct) / direct).abs() < 1e-9, "{kind:?}: {logd} vs {direct}");
+            for d in [2000usize, 5000] {
+                let x: Vec<f64> = (0..10 * d).map(|_| g.next_f64()).collect();
+                match l2_squared(&x, d, kind) {
+                    Ok(v) => assert!(v.is_finite() && v > 0.0, "{kind:?} d={d}: {v}"),
+                    Err(e) => assert!(e.message().contains("beyond the range"), "{kind:?} d={d}: {e}"),
+                }
             }
         }
     }
