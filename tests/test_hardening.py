@@ -80,3 +80,25 @@ def test_l2_in_thousands_of_dimensions_is_finite_or_a_clear_error(method):
     # the exact value for identical points: 3^-d - 2 ((1 - x^2)/2)^d + (1 - x)^d
     with pytest.raises(ValueError, match=r"10\^-774\.5"):
         ldsample.discrepancy(np.full((10, 5000), 0.3), "l2-star")
+
+
+def _limit_address_space():
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (3 << 30, 3 << 30))
+
+
+def test_the_memory_guard_sees_ulimit_v():
+    """Under `ulimit -v` a large request aborted the process (SIGABRT, 'memory allocation of
+    8000000000 bytes failed'); the guard now takes RLIMIT_AS headroom into account."""
+    code = "import ldsample; ldsample.points('sobol', 2**28, 4)"
+    r = subprocess.run([sys.executable, "-c", code], preexec_fn=_limit_address_space, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1, (r.returncode, r.stderr[-500:])
+    assert "exceeds the memory limit" in r.stderr and "ulimit" in r.stderr
+
+
+def test_a_bad_ldsample_max_bytes_is_an_error():
+    env = dict(__import__("os").environ, LDSAMPLE_MAX_BYTES="abc")
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "sobol", "-n", "4"], env=env,
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "LDSAMPLE_MAX_BYTES" in r.stderr, r.stderr

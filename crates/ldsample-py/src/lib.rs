@@ -88,7 +88,7 @@ impl Generator {
         let shape = [n as usize, d];
         macro_rules! run {
             ($t:ty, $variant:ident) => {{
-                let mut buf: Vec<$t> = ldsample::runtime::zeroed(len);
+                let mut buf: Vec<$t> = ldsample::runtime::zeroed(len).map_err(to_py)?;
                 let g = &self.inner;
                 py.allow_threads(|| with_workers(workers, || g.fill(start, Output::$variant(&mut buf))))
                     .map_err(to_py)?
@@ -417,8 +417,8 @@ fn check_size(name: &str, n: u64, d: usize) -> Option<String> {
 
 /// Bytes one output may take before it is refused.
 #[pyfunction]
-fn max_output_bytes() -> u64 {
-    ldsample::runtime::max_output_bytes()
+fn max_output_bytes() -> PyResult<u64> {
+    ldsample::runtime::max_output_bytes().map_err(to_py)
 }
 
 #[pymodule]
