@@ -102,3 +102,43 @@ def test_a_bad_ldsample_max_bytes_is_an_error():
     r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "sobol", "-n", "4"], env=env,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "LDSAMPLE_MAX_BYTES" in r.stderr, r.stderr
+
+
+def test_silent_acceptances_are_errors(tmp_path):
+    from ldsample import warps
+
+    with pytest.raises(ValueError, match="boolean"):
+        ldsample.discrepancy(np.ones((4, 2), dtype=bool))
+    with pytest.raises(ValueError, match="complex"):
+        ldsample.discrepancy(np.full((4, 2), 0.5 + 0.1j))
+    with pytest.raises(ValueError, match="zero vector"):
+        warps.spherical_triangle([[0.2, 0.3]], [0, 0, 0], [1, 0, 1], [0, 1, 1])
+    with pytest.raises(ValueError, match="normal"):
+        warps.polygon_irradiance([[0, 0, 1], [1, 0, 1], [0, 1, 1]], [0, 0, 0], [0, 0, 0])
+    for bad in ([[0.0, 0.0, 0.0]], [[0.0, 0.0, 2.0]]):
+        with pytest.raises(ValueError, match="unit directions"):
+            warps.uniform_sphere.inverse(bad)
+    f = tmp_path / "c.npy"
+    np.save(f, np.full((4, 2), 0.5 + 0.1j))
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "discrepancy", str(f)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "real numbers" in r.stderr
+
+
+def test_npy_output_follows_the_extension(tmp_path):
+    """`-o x.npy` wrote text into x.npy; `--format npy -o x.csv` wrote x.csv.npy; reading a
+    bad .npy suggested allow_pickle."""
+    f = tmp_path / "sub" / "x.npy"
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "sobol", "-n", "4", "-o", str(f)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert np.array_equal(np.load(f), ldsample.points("sobol", 4, 2))
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "points", "sobol", "-n", "4", "--format", "npy", "-o", str(tmp_path / "x.csv")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "contradicts" in r.stderr and not (tmp_path / "x.csv.npy").exists()
+    obj = tmp_path / "o.npy"
+    np.save(obj, np.array([{"a": 1}], dtype=object), allow_pickle=True)
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "discrepancy", str(obj)], capture_output=True, text=True)
+    assert r.returncode == 2 and "allow_pickle" not in r.stderr and "objects" in r.stderr
+    fake = tmp_path / "t.npy"
+    fake.write_text("0.1 0.2\n")
+    r = subprocess.run([sys.executable, "-m", "ldsample.cli", "discrepancy", str(fake)], capture_output=True, text=True)
+    assert r.returncode == 2 and "not a NumPy .npy file" in r.stderr

@@ -43,13 +43,16 @@ def _format_rows(pts: np.ndarray) -> str:
 def cmd_points(a: argparse.Namespace) -> None:
     from . import points
 
+    fmt = _output_format(a.format, a.output)
     pts = points(a.name, a.n, a.d, scramble=a.scramble, seed=a.seed, dtype=a.dtype, **_parse_params(a.param))
-    if a.format == "npy":
+    if a.output is not None:
+        Path(a.output).parent.mkdir(parents=True, exist_ok=True)
+    if fmt == "npy":
         if a.output is None:
             raise UserError("--format npy needs -o FILE (binary output)")
-        np.save(a.output, pts)
+        _write_atomic(Path(a.output), lambda f: np.save(f, pts))
         return
-    if a.format == "csv":
+    if fmt == "csv":
         header = ",".join(f"x{j}" for j in range(pts.shape[1]))
         text = header + "\n" + _format_rows(pts).replace(" ", ",")
     else:
@@ -57,7 +60,39 @@ def cmd_points(a: argparse.Namespace) -> None:
     if a.output is None:
         sys.stdout.write(text)
     else:
-        Path(a.output).write_text(text)
+        _write_atomic(Path(a.output), lambda f: f.write(text.encode()))
+
+
+def _output_format(given: str | None, output: str | None) -> str:
+    """The output format: --format if given, else from the file's extension (.npy, .csv,
+    anything else text); a --format that contradicts the extension is refused."""
+    ext = Path(output).suffix.lower() if output else ""
+    by_ext = {".npy": "npy", ".csv": "csv"}.get(ext)
+    if given is None:
+        return by_ext or "txt"
+    if output is not None and (by_ext or "txt") != given and (ext in (".npy", ".csv") or given == "npy"):
+        raise UserError(f"--format {given} contradicts the file name '{output}' ({ext or 'no extension'}); "
+                        f"drop --format (the extension decides) or name the file *.{given}")
+    return given
+
+
+def _write_atomic(path: Path, write) -> None:
+    """Writes through a temporary file beside `path`, then renames it over: a failed write
+    never leaves a half file (or destroys the previous one)."""
+    import os
+    import tempfile
+
+    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
 
 
 def cmd_plot(a: argparse.Namespace) -> None:
@@ -123,6 +158,22 @@ def cmd_search(a: argparse.Namespace) -> None:
             print(f"# use: ldsample points gfsr-set -n {a.n} --param poly={b['poly']} --param {key}={b[key]}")
 
 
+def _read_npy(path: str) -> np.ndarray:
+    """A numeric .npy array; object arrays (which would need unpickling) and non-real dtypes
+    are refused."""
+    try:
+        a = np.load(path, allow_pickle=False)
+    except ValueError as exc:
+        if "pickle" in str(exc).lower():
+            raise UserError(f"'{path}' holds Python objects, not numbers; save the points as a float array") from None
+        raise UserError(f"cannot read '{path}' as a .npy array: {exc}") from None
+    except (OSError, EOFError) as exc:
+        raise UserError(f"cannot read '{path}' as a .npy array: {exc}") from None
+    if not isinstance(a, np.ndarray) or a.dtype.kind not in "iuf":
+        raise UserError(f"'{path}' holds {getattr(a, 'dtype', type(a))} values; points must be real numbers (float or integer)")
+    return a
+
+
 def _read_points(path: str) -> np.ndarray:
     """Points from a .npy, .csv (optional header) or whitespace text file, or '-' (stdin text)."""
     import io
@@ -130,11 +181,15 @@ def _read_points(path: str) -> np.ndarray:
     try:
         if path == "-":
             text = sys.stdin.read()
-        elif path.lower().endswith(".npy"):
-            return np.load(path, allow_pickle=False)
         else:
-            text = Path(path).read_text()
-    except (OSError, ValueError) as exc:
+            with open(path, "rb") as fh:
+                raw = fh.read()
+            if raw[:6] == b"\x93NUMPY":
+                return _read_npy(path)
+            if path.lower().endswith(".npy"):
+                raise UserError(f"'{path}' is named .npy but is not a NumPy .npy file (it does not start with the .npy magic)")
+            text = raw.decode("utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
         raise UserError(f"cannot read points from '{path}': {exc}") from None
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if lines and any(ch.isalpha() for ch in lines[0].replace("e", "").replace("E", "")):
@@ -259,7 +314,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=_nonneg_int, default=None)
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="generator parameter")
     s.add_argument("--dtype", default="float64", choices=["float64", "float32", "uint32", "uint64"])
-    s.add_argument("--format", default="txt", choices=["txt", "csv", "npy"])
+    s.add_argument("--format", default=None, choices=["txt", "csv", "npy"],
+                   help="output format (default: from the -o file's extension, .npy / .csv; else text)")
     s.add_argument("-o", "--output", default=None, help="file (default: stdout)")
     s.set_defaults(func=cmd_points)
 

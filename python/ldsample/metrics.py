@@ -28,7 +28,13 @@ METHODS = tuple(m for m, _ in _ALL)
 
 
 def as_points(x: Any, what: str = "x") -> np.ndarray:
-    """An (n, d) float64 C array in [0, 1], or a ValueError that says what is wrong."""
+    """An (n, d) float64 C array in [0, 1], or a ValueError that says what is wrong. Boolean
+    and complex arrays are refused, not converted."""
+    kind = getattr(getattr(x, "dtype", None), "kind", None)
+    if kind == "b":
+        raise ValueError(f"{what} is a boolean array; points must be real numbers in [0, 1]")
+    if kind == "c":
+        raise ValueError(f"{what} is a complex array; points must be real numbers in [0, 1]")
     try:
         a = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError) as exc:

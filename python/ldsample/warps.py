@@ -85,6 +85,8 @@ def polygon_irradiance(vertices: Any, point: Any, normal: Any, radiance: float =
     """Exact irradiance at `point` with `normal` from a uniformly emitting convex polygon
     (Lambert's formula, clipped to the upper hemisphere)."""
     v = np.asarray(vertices, dtype=np.float64) - np.asarray(point, dtype=np.float64)
-    d = v / np.linalg.norm(v, axis=1, keepdims=True)
     n = np.asarray(normal, dtype=np.float64)
-    return _core.polygon_irradiance([tuple(r) for r in d], tuple(n / np.linalg.norm(n)), float(radiance))
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero vector becomes NaN: the core refuses it
+        d = v / np.linalg.norm(v, axis=1, keepdims=True)
+        n = n / np.linalg.norm(n)
+    return _core.polygon_irradiance([tuple(r) for r in d], tuple(n), float(radiance))

@@ -349,8 +349,8 @@ fn warp_measure(name: &str, params: Vec<f64>) -> PyResult<f64> {
 
 /// Exact irradiance from a uniformly emitting polygon (Lambert's formula), clipped to the horizon.
 #[pyfunction]
-fn polygon_irradiance(dirs: Vec<[f64; 3]>, normal: [f64; 3], radiance: f64) -> f64 {
-    ldsample::warp::polygon_irradiance(&dirs, normal, radiance)
+fn polygon_irradiance(dirs: Vec<[f64; 3]>, normal: [f64; 3], radiance: f64) -> PyResult<f64> {
+    ldsample::warp::polygon_irradiance_checked(&dirs, normal, radiance).map_err(to_py)
 }
 
 /// Every generator: name, kind, doc, randomizations, params, integer output, max_dim.

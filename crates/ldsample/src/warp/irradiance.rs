@@ -3,6 +3,26 @@
 
 use crate::util::vec3::{cross, dot, normalize, scale, sub, add, V3};
 
+/// `polygon_irradiance` with its inputs checked: at least 3 finite nonzero vertex directions,
+/// a finite unit normal (within 1e-9), a finite radiance.
+pub fn polygon_irradiance_checked(dirs: &[V3], n: V3, radiance: f64) -> crate::error::Result<f64> {
+    use crate::error::Error;
+    if dirs.len() < 3 {
+        return Err(Error::invalid(format!("polygon irradiance needs at least 3 vertices; got {}", dirs.len())));
+    }
+    if let Some(i) = dirs.iter().position(|v| !v.iter().all(|c| c.is_finite()) || dot(*v, *v) == 0.0) {
+        return Err(Error::invalid(format!("polygon vertex {i} is at the shading point or not finite: its direction is undefined")));
+    }
+    let len = dot(n, n).sqrt();
+    if !len.is_finite() || (len - 1.0).abs() > 1e-9 {
+        return Err(Error::invalid(format!("the normal must be a nonzero finite vector (normalised); got length {len}")));
+    }
+    if !radiance.is_finite() {
+        return Err(Error::invalid(format!("radiance must be finite; got {radiance}")));
+    }
+    Ok(polygon_irradiance(dirs, n, radiance))
+}
+
 /// Exact irradiance at a point with unit normal n from a uniformly emitting convex polygon of
 /// radiance L (Lambert 1760): E = (L/2) sum_i theta_i (Gamma_i . n), Gamma_i the unit normal of
 /// the arc between v_i and v_{i+1}, after clipping the polygon to the upper hemisphere of n.

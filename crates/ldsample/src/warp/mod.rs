@@ -15,7 +15,7 @@ pub mod triangle;
 
 pub use crate::util::vec3::{cross, dot, normalize, V3};
 pub use disk::*;
-pub use irradiance::polygon_irradiance;
+pub use irradiance::{polygon_irradiance, polygon_irradiance_checked};
 pub use sphere::*;
 pub use spherical_polygon::SphericalPolygon;
 pub use spherical_rectangle::SphericalRectangle;
@@ -117,6 +117,17 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
     if !inverse {
         if let Some(v) = x.iter().find(|v| !(0.0..=1.0).contains(*v)) {
             return Err(Error::invalid(format!("warp {name}: inputs must lie in [0, 1]^2; got {v}")));
+        }
+    } else if in_dim == 3 && name != "triangle" && name != "spherical-triangle" {
+        // the direction warps invert unit vectors: anything else is a caller's mistake
+        if let Some((i, r)) = x.chunks_exact(3).enumerate().find(|(_, r)| (dot([r[0], r[1], r[2]], [r[0], r[1], r[2]]).sqrt() - 1.0).abs() > 1e-6) {
+            let len = dot([r[0], r[1], r[2]], [r[0], r[1], r[2]]).sqrt();
+            return Err(Error::invalid(format!("warp {name}: the inverse takes unit directions; row {i} has length {len}")));
+        }
+    }
+    if matches!(name, "spherical-triangle" | "spherical-polygon") {
+        if let Some(k) = params.chunks_exact(3).position(|v| v.iter().all(|&c| c == 0.0)) {
+            return Err(Error::invalid(format!("warp {name}: vertex {k} is the zero vector; vertices are directions from the shading point")));
         }
     }
     enum W {
