@@ -120,3 +120,84 @@ def test_report_loads_in_a_real_browser(report, tmp_path):
     console = [ln for ln in dom.stderr.splitlines() if "CONSOLE" in ln or "Uncaught" in ln]
     assert not console, console
     assert shot.exists() and shot.stat().st_size > 10000
+
+
+def _copy(report, tmp_path):
+    dst = tmp_path / "r"
+    shutil.copytree(report, dst)
+    return dst
+
+
+def test_corrupt_or_foreign_cache_entries_are_named_and_recomputed(report, tmp_path):
+    """One corrupt cache file made --resume exit with a message naming no file, and the
+    `finally:` then replaced the complete report with an empty stub."""
+    r = _copy(report, tmp_path)
+    entries = sorted((r / ".cache").glob("figures-*.json"))
+    entries[0].write_text("{ not json")
+    disc = sorted((r / ".cache").glob("discrepancy-*.json"))[0]
+    disc.write_text(json.dumps({"valid": "json", "wrong": ["structure"]}))
+    said = []
+    reproduce.run(r, preset="tiny", log=said.append, progress=False, resume=True)
+    text = "\n".join(said)
+    assert entries[0].name in text and "unreadable" in text
+    assert disc.name in text and "not a result" in text
+    summary = json.loads((r / "summary.json").read_text())
+    assert summary["complete"]
+    assert not summary["sections"]["figures"].get("resumed") and summary["sections"]["render"].get("resumed")
+    assert (r / "index.html").stat().st_size > 10_000
+
+
+def test_resume_recomputes_sections_whose_files_were_deleted(report, tmp_path):
+    r = _copy(report, tmp_path)
+    shutil.rmtree(r / "figures")
+    said = []
+    reproduce.run(r, preset="tiny", log=said.append, progress=False, resume=True)
+    assert any("files are gone" in s for s in said)
+    assert (r / "figures" / "point_sets.png").exists()
+
+
+def test_a_failed_run_never_replaces_a_complete_report(report, tmp_path, monkeypatch):
+    r = _copy(report, tmp_path)
+    before = (r / "index.html").read_bytes()
+
+    def boom(out, preset, seed):
+        raise RuntimeError("disk on fire")
+
+    monkeypatch.setitem(reproduce.SECTIONS, "render", boom)
+    with pytest.raises(RuntimeError):
+        reproduce.run(r, preset="tiny", log=lambda s: None, progress=False, only=["figures", "render"])
+    assert (r / "index.html").read_bytes() == before
+    assert json.loads((r / "summary.json").read_text())["complete"]
+    assert (r / "index.partial.html").exists() and not json.loads((r / "summary.partial.json").read_text())["complete"]
+
+
+def test_only_merges_into_the_report_that_is_there(report, tmp_path):
+    r = _copy(report, tmp_path)
+    reproduce.run(r, preset="tiny", log=lambda s: None, progress=False, only=["figures"])
+    summary = json.loads((r / "summary.json").read_text())
+    assert summary["complete"] and set(summary["sections"]) == set(reproduce.SECTIONS)
+    assert "4. Tables 4-5" in (r / "index.html").read_text()
+    with pytest.raises(ValueError, match="output folder is empty"):
+        reproduce.run("", preset="tiny", log=lambda s: None, progress=False)
+
+
+def test_a_killed_run_leaves_the_previous_report_and_resume_completes(report, tmp_path):
+    """SIGKILL in the middle of a run (writing sections): the complete report stays intact
+    (every file is renamed into place whole), and --resume then finishes."""
+    import signal
+    import sys
+    import time
+
+    r = _copy(report, tmp_path)
+    before = (r / "index.html").read_bytes()
+    for f in (r / ".cache").glob("*.json"):
+        f.unlink()  # force recomputation, so the kill lands while files are being written
+    p = subprocess.Popen([sys.executable, "-m", "ldsample.cli", "reproduce", "--tiny", "--out", str(r), "--no-progress"],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(3.0)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    assert (r / "index.html").read_bytes() == before
+    assert json.loads((r / "summary.json").read_text())["complete"]
+    reproduce.run(r, preset="tiny", log=lambda s: None, progress=False, resume=True)
+    assert json.loads((r / "summary.json").read_text())["complete"]

@@ -9,6 +9,8 @@ from typing import Sequence
 
 import numpy as np
 
+from ._io import atomic_target
+
 
 def _pyplot():
     import matplotlib
@@ -55,7 +57,8 @@ def plot_point_sets(
     fig.tight_layout(rect=(0, 0, 1, 0.93 if title else 1))
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
     return out
 
@@ -85,7 +88,8 @@ def plot_spectrum(p: np.ndarray, radial: dict, out: str | Path, title: str = "")
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
     return out
 
@@ -95,7 +99,8 @@ def save_image(img: np.ndarray, out: str | Path) -> Path:
     plt = _pyplot()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    plt.imsave(out, np.clip(img, 0.0, 1.0), cmap="gray", vmin=0.0, vmax=1.0)
+    with atomic_target(out) as tmp:
+        plt.imsave(tmp, np.clip(img, 0.0, 1.0), cmap="gray", vmin=0.0, vmax=1.0)
     return out
 
 
@@ -105,7 +110,8 @@ def save_error_image(err: np.ndarray, out: str | Path, limit: float | None = Non
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     lim = float(limit) if limit else float(np.abs(err).max() or 1.0)
-    plt.imsave(out, err, cmap="RdBu_r", vmin=-lim, vmax=lim)
+    with atomic_target(out) as tmp:
+        plt.imsave(tmp, err, cmap="RdBu_r", vmin=-lim, vmax=lim)
     return out
 
 
@@ -129,7 +135,8 @@ def plot_convergence(results: list[dict], out: str | Path, title: str = "") -> P
         ax.set_title(title)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
     return out
 
@@ -163,6 +170,7 @@ def plot_spherical_triangle_points(rows: Sequence[tuple[str, dict[int, np.ndarra
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, dpi=100)
     plt.close(fig)
     return out

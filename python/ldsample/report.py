@@ -100,7 +100,8 @@ def _tau_text(tau: dict) -> str:
     return "Kendall tau between the paper's ranking and ours (1 = same order): " + "; ".join(parts) + "."
 
 
-def write_report(out: Path, summary: dict) -> Path:
+def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
+    """Writes `index{suffix}.html` and `report{suffix}.md` into `out`, each atomically."""
     d = Doc(out)
     sec = summary.get("sections", {})
     m = summary.get("machine", {})
@@ -239,6 +240,8 @@ def write_report(out: Path, summary: dict) -> Path:
                 [[k, v["low_frequency_power"], v["mean_anisotropy_db"]] for k, v in sp["stats"].items()],
                 caption=f"Periodograms of N = {sp['n']} points averaged over {sp['realizations']} realizations")
 
-    (out / "index.html").write_text(d.html("ldsample reproduce"))
-    (out / "report.md").write_text("".join(d.m))
-    return out / "index.html"
+    from ._io import write_text_atomic
+
+    write_text_atomic(out / f"report{suffix}.md", "".join(d.m))
+    write_text_atomic(out / f"index{suffix}.html", d.html("ldsample reproduce"))
+    return out / f"index{suffix}.html"

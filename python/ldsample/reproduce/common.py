@@ -19,8 +19,9 @@ def kendall_tau(a: list[float], b: list[float]) -> float:
 def write_csv(path: Path, rows: list[dict]) -> None:
     import csv
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="") as fh:
+    from .._io import atomic_target
+
+    with atomic_target(path) as tmp, open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from .. import _core
-from .common import kendall_tau
+from .common import kendall_tau, write_csv
 from .paper import PAPER_TABLE3
 from .protocol import TABLE3_ROWS, Preset
 
@@ -29,14 +29,7 @@ def section_discrepancy(out: Path, preset: Preset, seed: int) -> dict:
             paper = PAPER_TABLE3.get(label)
             cell["paper"] = paper[(16, 64, 256).index(spp)] if paper and spp in (16, 64, 256) else None
             rows.append(cell)
-    data = out / "data"
-    data.mkdir(parents=True, exist_ok=True)
-    import csv
-
-    with open(data / "table3_discrepancy.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(out / "data" / "table3_discrepancy.csv", rows)
     agreement = {}
     for spp in preset.spp:
         both = [r for r in rows if r["spp"] == spp and r["paper"] is not None]

@@ -45,15 +45,65 @@ def _cache_key(section: str, preset: str, seed: int) -> str:
     return hashlib.sha1(f"{__version__}|{section}|{preset}|{seed}|{PRESETS[preset]}".encode()).hexdigest()[:16]
 
 
+CACHE_FORMAT = 1
+
+
+def _files_since(out: Path, t_wall: float) -> list[str]:
+    """The files under `out` (the cache aside) written since `t_wall`, relative to `out`."""
+    found = []
+    for p in out.rglob("*"):
+        if p.is_file() and ".cache" not in p.parts and not p.name.startswith(".") and p.stat().st_mtime >= t_wall:
+            found.append(str(p.relative_to(out)))
+    return sorted(found)
+
+
+def _read_cache(hit: Path, section: str, key: str, out: Path, log: Callable[[str], None]) -> dict | None:
+    """A cached section result, or None (with the reason logged) when the entry is missing,
+    unreadable, foreign (another section, version or key) or its files were deleted."""
+    if not hit.exists():
+        return None
+    try:
+        entry = json.loads(hit.read_text())
+        ok = (isinstance(entry, dict) and entry.get("format") == CACHE_FORMAT and entry.get("section") == section
+              and entry.get("key") == key and entry.get("version") == __version__ and isinstance(entry.get("result"), dict)
+              and isinstance(entry.get("files"), list))
+    except (OSError, ValueError, UnicodeDecodeError) as exc:
+        log(f"[{section}] cache entry {hit} is unreadable ({type(exc).__name__}); recomputing")
+        return None
+    if not ok:
+        log(f"[{section}] cache entry {hit} is not a result of this section and version; recomputing")
+        return None
+    missing = [f for f in entry["files"] if not (out / f).exists()]
+    if missing:
+        log(f"[{section}] {len(missing)} of its files are gone (e.g. {missing[0]}); recomputing")
+        return None
+    return entry["result"]
+
+
+def _read_summary(path: Path) -> dict | None:
+    try:
+        s = json.loads(path.read_text())
+        return s if isinstance(s, dict) and isinstance(s.get("sections"), dict) else None
+    except (OSError, ValueError, UnicodeDecodeError):
+        return None
+
+
 def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] | None = None,
         log: Callable[[str], None] = print, resume: bool = False, progress: bool = True) -> Path:
     """Runs the sections into `out`, writes `summary.json`, `index.html` and `report.md`, and
     returns the folder. `resume` reuses sections finished earlier with the same package version
-    and parameters. Ctrl-C stops after writing a valid partial report, then re-raises."""
+    and parameters (a corrupt or foreign cache entry, or a deleted output file, is reported
+    and recomputed). `only` merges its sections into an existing report of the same version,
+    preset and seed. Every file is written atomically; a run that fails or is interrupted
+    never replaces a complete report: its partial report goes beside it
+    (`index.partial.html`). Ctrl-C stops after writing a valid partial report, then re-raises."""
+    from .._io import write_text_atomic
     from ..report import write_report
 
     if preset not in PRESETS:
         raise ValueError(f"unknown preset '{preset}'; allowed: {', '.join(PRESETS)}")
+    if not str(out).strip():
+        raise ValueError("the output folder is empty; give a folder name (--out DIR)")
     chosen = only or list(SECTIONS)
     for s in chosen:
         if s not in SECTIONS:
@@ -62,6 +112,7 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
     out.mkdir(parents=True, exist_ok=True)
     cache = out / ".cache"
     cache.mkdir(exist_ok=True)
+    existing = _read_summary(out / "summary.json")
     summary = {
         "ldsample": __version__,
         "preset": preset,
@@ -72,6 +123,13 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
         "sections": {},
         "complete": False,
     }
+    same_report = existing is not None and (existing.get("ldsample"), existing.get("preset"), existing.get("seed")) == (__version__, preset, seed)
+    if only and same_report:
+        # --only adds to (or refreshes part of) the report that is there
+        summary["sections"] = {k: v for k, v in existing["sections"].items() if k in SECTIONS}
+        summary["command"] = existing.get("command", summary["command"]) + f"; then --only {' '.join(only)}"
+    elif only and existing is not None:
+        log(f"note: {out} holds a report of another version, preset or seed; it is replaced by a report of the --only sections")
     bar = None
     if progress:
         try:
@@ -82,6 +140,7 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
         except ImportError:
             bar = None
     total = sum(WEIGHTS.get(s, 1) for s in chosen)
+    finished = False
     try:
         if bar:
             bar.start()
@@ -90,20 +149,23 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
             key = _cache_key(s, preset, seed)
             hit = cache / f"{s}-{key}.json"
             t0 = time.perf_counter()
-            if resume and hit.exists():
-                result = json.loads(hit.read_text())
+            result = _read_cache(hit, s, key, out, log) if resume else None
+            if result is not None:
                 result["resumed"] = True
             else:
                 if bar:
                     bar.update(overall, description=f"reproduce: {s}")
+                t_wall = time.time() - 1.0
                 result = SECTIONS[s](out, PRESETS[preset], seed)
                 result["seconds"] = round(time.perf_counter() - t0, 3)
-                hit.write_text(json.dumps(result, default=float))
+                entry = {"format": CACHE_FORMAT, "section": s, "key": key, "version": __version__,
+                         "files": _files_since(out, t_wall), "result": result}
+                write_text_atomic(hit, json.dumps(entry, default=float))
             summary["sections"][s] = json.loads(json.dumps(result, default=float))
             if bar:
                 bar.advance(overall, WEIGHTS.get(s, 1))
             log(f"[{s}] {'reused' if result.get('resumed') else 'done'} in {result.get('seconds', 0):.2f} s: {_headline(s, summary['sections'][s])}")
-        summary["complete"] = True
+        finished = True
     except KeyboardInterrupt:
         summary["interrupted"] = True
         log("interrupted: writing the partial report")
@@ -111,6 +173,11 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
     finally:
         if bar:
             bar.stop()
-        (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
-        write_report(out, summary)
+        summary["complete"] = finished and all(s in summary["sections"] for s in SECTIONS)
+        keep_old = not finished and existing is not None and existing.get("complete")
+        suffix = ".partial" if keep_old else ""
+        if keep_old:
+            log(f"the complete report in {out} is kept; this run's partial report is {out / 'index.partial.html'}")
+        write_text_atomic(out / f"summary{suffix}.json", json.dumps(summary, indent=2, default=float))
+        write_report(out, summary, suffix)
     return out
