@@ -142,3 +142,24 @@ def test_npy_output_follows_the_extension(tmp_path):
     fake.write_text("0.1 0.2\n")
     r = subprocess.run([sys.executable, "-m", "ldsample.cli", "discrepancy", str(fake)], capture_output=True, text=True)
     assert r.returncode == 2 and "not a NumPy .npy file" in r.stderr
+
+
+def test_a_corrupt_reference_cache_is_recomputed(tmp_path, monkeypatch):
+    """A truncated or empty .npz gave BadZipFile/EOFError tracebacks, a wrong-shape entry a
+    broadcast error."""
+    from ldsample import rendering
+
+    monkeypatch.setenv("LDSAMPLE_CACHE", str(tmp_path))
+    good = rendering.reference("scene", 16, spp=16, realizations=2)
+    (entry,) = list(tmp_path.rglob("*.npz"))
+    raw = entry.read_bytes()
+    key = str(np.load(entry)["key"])
+    for damage in (b"", raw[: len(raw) // 2], b"PK\x03\x04garbage"):
+        entry.write_bytes(damage)
+        assert np.array_equal(rendering.reference("scene", 16, spp=16, realizations=2), good)
+    for mean in (np.zeros((3, 3)), good.astype(np.float32), good + 1e-9):  # wrong shape, dtype, checksum
+        with open(entry, "wb") as fh:
+            np.savez_compressed(fh, mean=mean, key=key, info="{}", checksum=rendering._checksum(good))
+        assert np.array_equal(rendering.reference("scene", 16, spp=16, realizations=2), good)
+    assert np.array_equal(rendering.reference("scene", 16, spp=16, realizations=2), good)
+    assert not list(tmp_path.rglob("*.tmp*"))

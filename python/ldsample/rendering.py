@@ -127,13 +127,11 @@ def reference(
     key = f"{scene}-v{SCENE_VERSION[scene]}-{w}x{h}-sobol-owen-{spp}spp-{k}x-ldsample{__version__}"
     path = cache_dir() / f"{hashlib.sha1(key.encode()).hexdigest()[:16]}-{scene}-{w}x{h}.npz"
     if cache and path.exists():
-        try:
-            z = np.load(path)
-            if str(z["key"]) == key:
-                info.update(json.loads(str(z["info"])))
-                return (z["mean"], info) if detail else z["mean"]
-        except (OSError, ValueError, KeyError):
-            pass  # a corrupt cache entry is recomputed
+        got = _read_reference(path, key, (h, w))
+        if got is not None:
+            mean, stored = got
+            info.update(stored)
+            return (mean, info) if detail else mean
     imgs = [render(scene, "sobol", spp, size=(w, h), strategy="scramble", scramble="owen", seed=1000 + r,
                    workers=workers, time_sampling=False)[0] for r in range(k)]
     stack = np.stack(imgs)
@@ -144,13 +142,38 @@ def reference(
                  "standard_error_rms": float(np.sqrt((se**2).mean()))})
     if cache:
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(".tmp.npz")
-            np.savez_compressed(tmp, mean=mean, key=key, info=json.dumps(info))
-            tmp.replace(path)
+            from ._io import atomic_target
+
+            # a unique temporary name: concurrent renders never share one
+            with atomic_target(path) as tmp:
+                np.savez_compressed(tmp, mean=mean, key=key, info=json.dumps(info), checksum=_checksum(mean))
         except OSError:
-            pass
+            pass  # an unwritable cache only costs the next run the render
     return (mean, info) if detail else mean
+
+
+def _checksum(a: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(a, dtype=np.float64).tobytes()).hexdigest()
+
+
+def _read_reference(path, key: str, shape: tuple[int, int]):
+    """A cached reference (mean image, info), or None when the entry is truncated, empty,
+    foreign (another key), of the wrong shape or dtype, or fails its checksum: such an entry
+    is recomputed and overwritten."""
+    import zipfile
+
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if str(z["key"]) != key:
+                return None
+            mean = np.array(z["mean"])
+            info = json.loads(str(z["info"]))
+            checksum = str(z["checksum"]) if "checksum" in z.files else None
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, json.JSONDecodeError):
+        return None
+    if mean.shape != shape or mean.dtype != np.float64 or not isinstance(info, dict) or checksum != _checksum(mean):
+        return None
+    return mean, info
 
 
 def convergence(
