@@ -163,3 +163,42 @@ def test_a_corrupt_reference_cache_is_recomputed(tmp_path, monkeypatch):
         assert np.array_equal(rendering.reference("scene", 16, spp=16, realizations=2), good)
     assert np.array_equal(rendering.reference("scene", 16, spp=16, realizations=2), good)
     assert not list(tmp_path.rglob("*.tmp*"))
+
+
+@pytest.mark.parametrize("args", [
+    ["search", "gfsr", "-n", "4096", "--quiet"],
+    ["spectrum", "--generator", "random", "-n", "1000000", "--size", "1024", "-o", "{tmp}/s.png"],
+    ["render", "zoneplate", "--sampler", "sobol", "--size", "4096", "--spp", "4096", "-o", "{tmp}/r.png"],
+    ["discrepancy", "{tmp}/big3d.npy"],
+    ["points", "poisson-disk", "-n", "100000", "--param", "radius=0.1", "--param", "max_attempts=100000000000"],
+], ids=["search", "spectrum", "render", "discrepancy", "poisson"])
+def test_ctrl_c_stops_long_rust_calls_within_a_second(args, tmp_path):
+    """Ctrl-C was ignored by every long Rust call (the kernel had to be restarted in Jupyter)."""
+    import signal
+
+    np.save(tmp_path / "big3d.npy", ldsample.points("random", 20000, 3, seed=1))
+    args = [a.replace("{tmp}", str(tmp_path)) for a in args]
+    p = subprocess.Popen([sys.executable, "-m", "ldsample.cli"] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    assert p.poll() is None, "the job finished before it could be interrupted"
+    t = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    try:
+        _, err = p.communicate(timeout=20)
+    finally:
+        p.kill()
+    assert time.perf_counter() - t < 1.5, err
+    assert p.returncode == 130 and "interrupted" in err and "Traceback" not in err, err
+
+
+def test_keyboard_interrupt_reaches_python_callers():
+    """In Python the interrupted call raises KeyboardInterrupt, and the next call works."""
+    import os
+    import signal
+    import threading
+
+    x = ldsample.points("random", 20000, 3, seed=2)
+    threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        ldsample.discrepancy(x)
+    assert ldsample.discrepancy(x[:50]) > 0

@@ -413,7 +413,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except KeyboardInterrupt:
-        sys.stderr.write("ldsample: interrupted (a partial report was written where the run had reached)\n")
+        what = " (a partial report was written where the run had reached)" if getattr(args, "func", None) is cmd_reproduce else ""
+        sys.stderr.write(f"ldsample: interrupted{what}\n")
         return 130
     return 0
 

@@ -11,6 +11,7 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
 fn to_py(e: Error) -> PyErr {
     match e {
         Error::Failed(m) => PyRuntimeError::new_err(m),
+        Error::Interrupted(m) => pyo3::exceptions::PyKeyboardInterrupt::new_err(m),
         other => PyValueError::new_err(other.message().to_string()),
     }
 }
@@ -56,7 +57,10 @@ impl Generator {
     fn new(name: &str, d: usize, scramble: &str, seed: Option<u64>, size: Option<u64>, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         ldsample::runtime::check_pool().map_err(to_py)?;
         let p = to_params(params)?;
-        let inner = CoreGenerator::new(name, d, scramble, seed, size, &p).map_err(to_py)?;
+        // a build may search (lattice vectors): interruptible and on the checked pool
+        let name = name.to_string();
+        let scramble = scramble.to_string();
+        let inner = with_workers(None, || CoreGenerator::new(&name, d, &scramble, seed, size, &p)).map_err(to_py)?.map_err(to_py)?;
         Ok(Generator { inner })
     }
 

@@ -19,6 +19,8 @@ pub enum Error {
     TooLarge(String),
     /// A construction that could not finish (e.g. dart throwing ran out of attempts).
     Failed(String),
+    /// The call was interrupted (Ctrl-C) before it finished.
+    Interrupted(String),
 }
 
 impl Error {
@@ -41,7 +43,7 @@ impl Error {
     /// The bare message, without the kind.
     pub fn message(&self) -> &str {
         match self {
-            Error::InvalidArgument(m) | Error::UnknownName(m) | Error::TooLarge(m) | Error::Failed(m) => m,
+            Error::InvalidArgument(m) | Error::UnknownName(m) | Error::TooLarge(m) | Error::Failed(m) | Error::Interrupted(m) => m,
         }
     }
 }

@@ -21,6 +21,9 @@ pub fn periodogram(xy: &[f64], k: usize) -> Result<Vec<f64>> {
     const BLOCK: usize = 512;
     let tau = std::f64::consts::TAU;
     for start in (0..n).step_by(BLOCK) {
+        if crate::util::cancel::requested() {
+            break; // interrupted: the caller discards the result
+        }
         let end = (start + BLOCK).min(n);
         let m = end - start;
         // a[j][r] for k1 = r - K/2, b[j][c] for k2 = c

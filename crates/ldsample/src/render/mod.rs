@@ -66,6 +66,9 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
         .map(|y| {
             let mut buf = vec![0.0; spp * d];
             let mut row = vec![0.0; w];
+            if crate::util::cancel::requested() {
+                return Ok(row); // interrupted: the caller discards the image
+            }
             if spec.strategy == Strategy::Stream {
                 let mut all = vec![0.0; w * spp * d];
                 sampler.stream_row(y, &mut all)?;
@@ -86,13 +89,16 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
     for r in rows {
         img.extend(r?);
     }
-    if time_sampling {
+    if time_sampling && !crate::util::cancel::requested() {
         let t1 = std::time::Instant::now();
         let check: f64 = (0..h)
             .into_par_iter()
             .map(|y| {
                 let mut buf = vec![0.0; spp * d];
                 let mut acc = 0.0;
+                if crate::util::cancel::requested() {
+                    return acc;
+                }
                 if spec.strategy == Strategy::Stream {
                     let mut all = vec![0.0; w * spp * d];
                     if sampler.stream_row(y, &mut all).is_ok() {
@@ -127,7 +133,7 @@ fn render_global(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize) -> R
     const CHUNK: u64 = 1 << 18;
     let mut buf = vec![0.0f64; CHUNK as usize * d];
     let mut start = 0u64;
-    while start < total {
+    while start < total && !crate::util::cancel::requested() {
         let n = CHUNK.min(total - start) as usize;
         let b = &mut buf[..n * d];
         g.fill(start, Output::F64(b))?;

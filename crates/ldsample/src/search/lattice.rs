@@ -201,6 +201,9 @@ pub fn search_2d(n: u64, criterion: Criterion, keep: usize, progress: &(dyn Fn(u
             cands
                 .par_iter()
                 .map(|&g| {
+                    if crate::util::cancel::requested() {
+                        return (g, f64::INFINITY);
+                    }
                     let s = weighted_sum(&w, &w, g, n);
                     let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                     if k % 1024 == 0 || k == total {

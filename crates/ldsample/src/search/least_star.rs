@@ -22,6 +22,9 @@ where
     let mut bounded: Vec<(f64, C)> = cands
         .par_iter()
         .map(|&c| {
+            if crate::util::cancel::requested() {
+                return (f64::INFINITY, c); // interrupted: the caller discards the result
+            }
             let lb = star_2d_strided(&points(c), stride).map(|r| r.value).unwrap_or(f64::INFINITY);
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
             if k % 256 == 0 || k == total {
@@ -34,7 +37,7 @@ where
     let mut exact: Vec<(C, f64)> = Vec::new();
     let batch = rayon::current_num_threads().max(1) * 4;
     let mut next = 0;
-    while next < bounded.len() {
+    while next < bounded.len() && !crate::util::cancel::requested() {
         if exact.len() >= keep && bounded[next].0 > exact[keep - 1].1 {
             break;
         }

@@ -127,6 +127,9 @@ pub fn dart(n: u64, d: usize, r: f64, max_attempts: u64, seed: u64) -> Result<Ve
             )));
         }
         attempts += 1;
+        if attempts % 4096 == 0 && crate::util::cancel::requested() {
+            return Err(Error::Interrupted("poisson-disk: interrupted".into()));
+        }
         cand.iter_mut().for_each(|c| *c = g.next_f64());
         if grid.is_free(&cand, r * r, &pts) {
             grid.insert(&cand, kept as u32);

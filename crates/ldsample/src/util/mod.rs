@@ -3,6 +3,7 @@
 //! and buffer allocation.
 
 pub(crate) mod alloc;
+pub(crate) mod cancel;
 pub(crate) mod dd;
 pub(crate) mod hash;
 pub(crate) mod limits;

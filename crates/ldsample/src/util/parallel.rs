@@ -21,9 +21,11 @@ where
         fill(0, out);
         return;
     }
-    out.par_chunks_mut(chunk_len)
-        .enumerate()
-        .for_each(|(c, chunk)| fill((c * rows_per_chunk) as u64, chunk));
+    out.par_chunks_mut(chunk_len).enumerate().for_each(|(c, chunk)| {
+        if !crate::util::cancel::requested() {
+            fill((c * rows_per_chunk) as u64, chunk)
+        }
+    });
 }
 
 /// The most worker threads one call may ask for.
@@ -75,7 +77,11 @@ fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
 /// count, a pool that cannot start, or a panic inside `f` become errors, never a crash.
 pub fn with_workers<R: Send>(workers: Option<usize>, f: impl FnOnce() -> R + Send) -> Result<R> {
     let run = |f: Box<dyn FnOnce() -> R + Send + '_>| {
-        std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).map_err(|p| Error::failed(format!("internal error (a bug: please report it): {}", panic_message(p))))
+        let (r, interrupted) = crate::util::cancel::interruptible(|| std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)));
+        if interrupted {
+            return Err(Error::Interrupted("interrupted (Ctrl-C)".into()));
+        }
+        r.map_err(|p| Error::failed(format!("internal error (a bug: please report it): {}", panic_message(p))))
     };
     match workers {
         None => {
@@ -105,5 +111,8 @@ mod tests {
         let e = with_workers(Some(1), || -> u32 { panic!("boom") }).unwrap_err();
         assert!(e.message().contains("boom") && e.message().contains("internal error"), "{e}");
         assert_eq!(with_workers(None, || 7).unwrap(), 7);
+        let e = with_workers(Some(1), || crate::util::cancel::request_for_test()).unwrap_err();
+        assert!(matches!(e, Error::Interrupted(_)));
+        assert_eq!(with_workers(Some(1), || 8).unwrap(), 8); // the flag does not outlive the call
     }
 }

@@ -156,6 +156,7 @@ pub fn pair_sum(x: &[f64], d: usize, kind: L2Kind) -> DD {
         .into_par_iter()
         .with_min_len(16)
         .map(|i| match k {
+            _ if crate::util::cancel::requested() => DD::ZERO, // interrupted: discarded
             0 => row::<0>(&c, i, fma),
             1 => row::<1>(&c, i, fma),
             2 => row::<2>(&c, i, fma),

@@ -82,6 +82,9 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     }
     let sub: Vec<f64> = order.iter().flat_map(|&r| x[r * d..r * d + d - 1].iter().copied()).collect();
     let solve = |&(z, lt, le): &(f64, usize, usize)| {
+        if crate::util::cancel::requested() {
+            return (f64::NEG_INFINITY, vec![0.0; d]); // interrupted: the caller discards the result
+        }
         let rows = if closed { le } else { lt };
         let (v, mut c) = weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false);
         c.push(z);
@@ -125,7 +128,7 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     // neighbours after each batch: evaluations cluster where the maximum can still be.
     let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
     let mut ub = vec![f64::INFINITY; l];
-    loop {
+    while !crate::util::cancel::requested() {
         let mut prev: Option<usize> = None;
         for i in 0..l {
             match &value[i] {
