@@ -202,3 +202,14 @@ def test_keyboard_interrupt_reaches_python_callers():
     with pytest.raises(KeyboardInterrupt):
         ldsample.discrepancy(x)
     assert ldsample.discrepancy(x[:50]) > 0
+
+
+def test_version_module_entry_and_consistent_range_messages():
+    r = subprocess.run([sys.executable, "-m", "ldsample", "--version"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.startswith("ldsample ")
+    for d in ("-1", "0"):
+        r = subprocess.run([sys.executable, "-m", "ldsample", "points", "sobol", "-n", "4", "-d", d], capture_output=True, text=True)
+        assert r.returncode == 2 and ">= 1" in r.stderr
+    with pytest.raises(ValueError) as e:
+        ldsample.points("gfsr-set", 2**16, 2)
+    assert "search gfsr" not in str(e.value)  # the search stops at N = 2^14

@@ -140,9 +140,8 @@ fn build_set(rd: &ParamReader, n: u64, d: usize) -> Result<GfsrSet> {
                     .find(|p| p.name == name)
                     .ok_or_else(|| Error::unknown(format!("gfsr-set: unknown preset '{name}'; allowed: {}", names.join(", "))))?,
                 None => gfsr_set::PRESETS.iter().find(|p| p.m == m).ok_or_else(|| {
-                    Error::invalid(format!(
-                        "gfsr-set: no shipped preset for N = {n} (presets: N = 16, 64, 256, 1024); give poly and delay, or find them with `ldsample search gfsr -n {n}`"
-                    ))
+                    let how = if m <= 14 { format!(", or find them with `ldsample search gfsr -n {n}`") } else { String::new() };
+                    Error::invalid(format!("gfsr-set: no shipped preset for N = {n} (presets: N = 16, 64, 256, 1024); give poly and delay{how}"))
                 })?,
             };
             (pr.poly, pr.mode)

@@ -174,9 +174,14 @@ pub fn search_2d(n: u64, criterion: Criterion, keep: usize, progress: &(dyn Fn(u
     let limit = if criterion == Criterion::Star { MAX_STAR_SEARCH_N } else { MAX_SEARCH_N };
     if n > limit {
         return Err(Error::too_large(format!(
-            "lattice search by {}: N = {n} is above {limit} (the exhaustive search costs O(N^{})); use criterion p2 with method cbc for large N",
+            "lattice search by {}: N = {n} is above {limit} (the exhaustive search costs O(N^{})); {}",
             criterion.name(),
-            if criterion == Criterion::Star { 3 } else { 2 }
+            if criterion == Criterion::Star { 3 } else { 2 },
+            if criterion == Criterion::Star {
+                format!("use a smaller N (star: N <= {MAX_STAR_SEARCH_N}), or criterion p2 / zaremba / distance up to N = {MAX_SEARCH_N}")
+            } else {
+                format!("use a smaller N, or a search in d > 2 by p2 (method cbc, fast for prime N); the 2D exhaustive searches stop at N = {MAX_SEARCH_N}")
+            }
         )));
     }
     let cands: Vec<u64> = (1..n).filter(|&g| intmath::gcd(g, n) == 1).collect();
