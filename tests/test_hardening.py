@@ -213,3 +213,43 @@ def test_version_module_entry_and_consistent_range_messages():
     with pytest.raises(ValueError) as e:
         ldsample.points("gfsr-set", 2**16, 2)
     assert "search gfsr" not in str(e.value)  # the search stops at N = 2^14
+
+
+HOSTILE = [
+    (["discrepancy", "{pts}", "--method", "star", "--squared"], "L2 methods"),
+    (["discrepancy", "{pts}", "--method", "l2-star", "--count"], "count form"),
+    (["search", "lattice", "-n", "64", "--mode", "tausworthe"], "belong to 'search gfsr'"),
+    (["search", "gfsr", "-n", "64", "--method", "cbc"], "belong to 'search lattice'"),
+    (["spectrum", "{pts}", "--scramble", "owen", "-o", "{tmp}/s.png"], "apply to --generator"),
+    (["render", "zoneplate", "--sampler", "sobol", "--spp", "4", "--size", "8", "--tables", "4", "-o", "{tmp}/r.png"], "--strategy table"),
+    (["render", "zoneplate", "--sampler", "sobol", "--spp", "4", "--size", "8", "--reference-spp", "64", "-o", "{tmp}/r.png"], "exact"),
+    (["points", "sobol", "-n", "-3"], ">= 0"),
+    (["points", "sobol", "-n", "4", "-d", "30000"], "maximum"),
+    (["points", "nope", "-n", "4"], "unknown generator"),
+    (["points", "sobol", "-n", "4", "--scramble", "bogus"], "unknown randomization"),
+    (["points", "sobol", "-n", "4", "--param", "bits=16"], "32 or 64"),
+    (["points", "jittered", "-n", "50"], "k^d"),
+    (["points", "gfsr", "-n", "4", "--param", "delay=0"], "linearly dependent"),
+    (["discrepancy", "{tmp}/missing.npy"], "cannot read"),
+    (["reproduce", "--tiny", "--out", ""], "empty"),
+]
+
+
+@pytest.mark.parametrize("args,needle", HOSTILE, ids=[" ".join(a[:3]) + f" #{i}" for i, (a, _) in enumerate(HOSTILE)])
+def test_hostile_cli_inputs_get_one_clear_line(args, needle, tmp_path):
+    pts = tmp_path / "p.txt"
+    pts.write_text("0.1 0.2\n0.6 0.7\n")
+    args = [a.replace("{pts}", str(pts)).replace("{tmp}", str(tmp_path)) for a in args]
+    r = subprocess.run([sys.executable, "-m", "ldsample"] + args, capture_output=True, text=True, timeout=120)
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert "Traceback" not in r.stderr and "panicked" not in r.stderr
+
+
+def test_ignored_options_warn():
+    r = subprocess.run([sys.executable, "-m", "ldsample", "points", "sobol", "-n", "2", "--seed", "3"], capture_output=True, text=True)
+    assert r.returncode == 0 and "warning: --seed has no effect" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "ldsample", "points", "sobol", "-n", "2", "--seed", "3", "--scramble", "owen"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and "warning" not in r.stderr

@@ -40,8 +40,23 @@ def _format_rows(pts: np.ndarray) -> str:
     return "".join(" ".join(str(x) for x in row) + "\n" for row in pts)
 
 
+def _warn(msg: str) -> None:
+    sys.stderr.write(f"ldsample: warning: {msg}\n")
+
+
+def _deterministic(name: str, scramble: str, params: dict) -> bool:
+    """Whether the generator ignores its seed (a low-discrepancy construction, unrandomized)."""
+    from ._core import catalogue
+
+    fam = next((g["family"] for g in catalogue() if g["name"] == name), None)
+    return scramble == "none" and fam in ("digital", "radical", "lattice") and not params.get("shuffle")
+
+
 def cmd_points(a: argparse.Namespace) -> None:
     from . import points
+
+    if a.seed is not None and _deterministic(a.name, a.scramble, _parse_params(a.param)):
+        _warn(f"--seed has no effect: {a.name} without --scramble is deterministic")
 
     fmt = _output_format(a.format, a.output)
     pts = points(a.name, a.n, a.d, scramble=a.scramble, seed=a.seed, dtype=a.dtype, **_parse_params(a.param))
@@ -138,6 +153,8 @@ def cmd_search(a: argparse.Namespace) -> None:
 
     prog = None if a.quiet else stderr_progress(f"search {a.what} N={a.n}")
     if a.what == "lattice":
+        if a.mode is not None or a.bits is not None:
+            raise UserError("--mode and --bits belong to 'search gfsr'")
         crit = a.criterion or "p2"
         rows = search_lattice(a.n, crit, d=a.d, keep=a.keep, method=a.method, progress=prog)
         print(f"# lattice N={a.n} d={a.d} criterion={crit}" + (f" method={a.method}" if a.method else ""))
@@ -147,6 +164,9 @@ def cmd_search(a: argparse.Namespace) -> None:
     else:
         if a.criterion not in (None, "star"):
             raise UserError("search gfsr minimises the exact star discrepancy; --criterion must be star")
+        if a.method is not None or a.d != 2:
+            raise UserError("--method and -d belong to 'search lattice' (a GFSR set search is 2D)")
+        a.mode = a.mode or "gfsr"
         rows = search_gfsr(a.n, mode=a.mode, bits=a.bits, keep=a.keep, progress=prog)
         key = "delay" if a.mode == "gfsr" else "decimation"
         print(f"# gfsr-set N={a.n} mode={a.mode} bits={a.bits or (a.n.bit_length() - 1)} criterion=star (exact)")
@@ -207,11 +227,12 @@ def cmd_discrepancy(a: argparse.Namespace) -> None:
     from .metrics import discrepancy
 
     x = _read_points(a.file)
-    kw = {"detail": True, "normalized": not a.count}
-    if a.method in ("l2-star", "centered", "wraparound", "mixture", "symmetric"):
-        kw.pop("normalized")
-        if a.squared is not None:
-            kw["squared"] = a.squared
+    # options that do not apply are passed on, so the library refuses them with its reason
+    kw = {"detail": True}
+    if a.count:
+        kw["normalized"] = False
+    if a.squared is not None:
+        kw["squared"] = a.squared
     r = discrepancy(x, a.method, **kw)
     print(repr(r["value"]))
     if a.detail:
@@ -229,6 +250,10 @@ def cmd_spectrum(a: argparse.Namespace) -> None:
     if (a.file is None) == (a.generator is None):
         raise UserError("give either a points FILE or --generator NAME (with -n)")
     if a.file is not None:
+        given = [o for o, v in (("--scramble", a.scramble != "none"), ("-n", a.n is not None), ("--param", bool(a.param)),
+                               ("--realizations", a.realizations != 1)) if v]
+        if given:
+            raise UserError(f"{', '.join(given)} apply to --generator; a points FILE is used as it is")
         x = _read_points(a.file)
         p = periodogram(x, a.size)
         title = f"{Path(a.file).name}: N = {len(x)}"
@@ -252,6 +277,16 @@ def cmd_render(a: argparse.Namespace) -> None:
 
     if not a.output.lower().endswith(".png"):
         raise UserError(f"-o must name a .png file; got '{a.output}'")
+    if a.strategy != "table" and (a.tables is not None or a.table_xor):
+        raise UserError("--tables and --table-xor belong to --strategy table")
+    if a.reference_spp is not None and (a.scene == "zoneplate" or a.reference != "exact"):
+        raise UserError("--reference-spp sets the converged reference of the scenes 'scene' and 'light'; the zone plate's is exact")
+    params = _parse_params(a.param)
+    if a.strategy in ("scramble", "same") and _deterministic(a.sampler, a.scramble, params):
+        if a.strategy == "scramble":
+            _warn(f"--strategy scramble without --scramble: every pixel gets the same {a.sampler} pattern; give --scramble (see 'ldsample list')")
+    a.tables = 16 if a.tables is None else a.tables
+    a.reference_spp = 4096 if a.reference_spp is None else a.reference_spp
     img, stats = render(a.scene, a.sampler, a.spp, size=a.size, strategy=a.strategy, scramble=a.scramble,
                         seed=a.seed, tables=a.tables, table_xor=a.table_xor, **_parse_params(a.param))
     ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp)
@@ -344,7 +379,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("-d", type=_pos_int, default=2, help="lattice: dimensions (default 2)")
     s.add_argument("--criterion", default=None, help="lattice: zaremba, p2 (default), distance, star; gfsr: star")
     s.add_argument("--method", default=None, help="lattice in d > 2: korobov (default) or cbc")
-    s.add_argument("--mode", default="gfsr", choices=["gfsr", "tausworthe"], help="gfsr: column delay or decimation")
+    s.add_argument("--mode", default=None, choices=["gfsr", "tausworthe"], help="gfsr: column delay (default) or decimation")
     s.add_argument("--bits", type=_pos_int, default=None, help="gfsr: bits per coordinate (default m)")
     s.add_argument("--keep", type=_pos_int, default=10, help="results to print (default 10)")
     s.add_argument("--quiet", action="store_true", help="no progress line")
@@ -380,7 +415,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
     s.add_argument("--strategy", default="same", choices=list(STRATEGIES))
-    s.add_argument("--tables", type=_pos_int, default=16, help="table strategy: patterns K")
+    s.add_argument("--tables", type=_pos_int, default=None, help="table strategy: patterns K (default 16)")
     s.add_argument("--table-xor", action="store_true", help="table strategy: per-pixel XOR scramble on top")
     s.add_argument("--spp", type=_pos_int, required=True)
     s.add_argument("--size", type=_pos_int, default=512)
@@ -388,7 +423,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
     s.add_argument("--reference", default="exact", choices=["exact", "jittered-256"],
                    help="exact (zone plate) / converged (scene), or the paper's jittered 256 spp")
-    s.add_argument("--reference-spp", type=_pos_int, default=4096, help="scene: spp of each converged reference render")
+    s.add_argument("--reference-spp", type=_pos_int, default=None, help="scene, light: spp of each converged reference render (default 4096)")
     s.add_argument("-o", "--output", required=True, help="PNG file (the error map goes beside it)")
     s.add_argument("--json", default=None, help="write the metrics here")
     s.set_defaults(func=cmd_render)
