@@ -253,3 +253,9 @@ def test_ignored_options_warn():
     r = subprocess.run([sys.executable, "-m", "ldsample", "points", "sobol", "-n", "2", "--seed", "3", "--scramble", "owen"],
                        capture_output=True, text=True)
     assert r.returncode == 0 and "warning" not in r.stderr
+
+
+@pytest.mark.parametrize("cmd", ["points", "plot", "list", "search", "discrepancy", "spectrum", "render", "reproduce"])
+def test_every_subcommand_has_examples(cmd):
+    r = subprocess.run([sys.executable, "-m", "ldsample", cmd, "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "examples:" in r.stdout and f"ldsample {cmd}" in r.stdout

@@ -315,9 +315,8 @@ def cmd_reproduce(a: argparse.Namespace) -> None:
 
     preset = "full" if a.full else ("tiny" if a.tiny else "quick")
     out = reproduce.run(a.out, preset=preset, seed=a.seed, only=a.only, resume=a.resume, progress=not a.no_progress)
-    print(f"report written to {(out / 'index.html').resolve()}")
-    for p in sorted(out.rglob("*.png")):
-        print(f"  figure: {p.resolve()}")
+    figures = len(list(out.glob("figures/*.png"))) + len(list(out.glob("images/*.png")))
+    print(f"report written to {(out / 'index.html').resolve()} ({figures} figures and images; the report lists them)")
 
 
 def _nonneg_int(text: str) -> int:
@@ -347,33 +346,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"ldsample {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    s = sub.add_parser("points", help="print or save a generator's points")
+    s = sub.add_parser("points", help="print or save a generator's points",
+                       epilog="examples:\n  " + 'ldsample points sobol -n 16 -d 2 --scramble owen --seed 1\n  ldsample points halton -n 1000 -d 5 -o pts.npy\n  ldsample points lattice -n 1024 --param criterion=star -o lat.csv', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("name")
     s.add_argument("-n", type=_nonneg_int, required=True, help="number of points")
     s.add_argument("-d", type=_pos_int, default=2, help="dimensions (default 2)")
     s.add_argument("--scramble", default="none", help="randomization (see 'ldsample list')")
-    s.add_argument("--seed", type=_nonneg_int, default=None)
+    s.add_argument("--seed", type=_nonneg_int, default=None, help="seed of the randomization (default: fresh entropy)")
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="generator parameter")
-    s.add_argument("--dtype", default="float64", choices=["float64", "float32", "uint32", "uint64"])
+    s.add_argument("--dtype", default="float64", choices=["float64", "float32", "uint32", "uint64"], help="output type (integers: the construction's words; default float64)")
     s.add_argument("--format", default=None, choices=["txt", "csv", "npy"],
                    help="output format (default: from the -o file's extension, .npy / .csv; else text)")
     s.add_argument("-o", "--output", default=None, help="file (default: stdout)")
     s.set_defaults(func=cmd_points)
 
-    s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5 ('plot sphere NAME...': Figs. 7-12)")
+    s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5 ('plot sphere NAME...': Figs. 7-12)",
+                       epilog="examples:\n  " + 'ldsample plot sobol jittered hammersley -n 16 64 -o figs.png', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("names", nargs="+")
-    s.add_argument("-n", type=_pos_int, nargs="+", default=[16, 64])
+    s.add_argument("-n", type=_pos_int, nargs="+", default=[16, 64], help="point counts, one row of panels each (default 16 64)")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--seed", type=_nonneg_int, default=1, help="seed of the randomizations (default 1)")
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
     s.add_argument("--no-grid", action="store_true", help="omit the strata grid")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_plot)
 
-    s = sub.add_parser("list", help="every generator, its randomizations and parameters")
+    s = sub.add_parser("list", help="every generator, its randomizations and parameters",
+                       epilog="examples:\n  " + 'ldsample list', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.set_defaults(func=cmd_list)
 
-    s = sub.add_parser("search", help="search lattice generators or GFSR-set parameters")
+    s = sub.add_parser("search", help="search lattice generators or GFSR-set parameters",
+                       epilog="examples:\n  " + 'ldsample search lattice -n 256 --criterion star\n  ldsample search lattice -n 4099 -d 8 --method cbc\n  ldsample search gfsr -n 256', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("what", choices=["lattice", "gfsr"])
     s.add_argument("-n", type=_pos_int, required=True, help="number of points N")
     s.add_argument("-d", type=_pos_int, default=2, help="lattice: dimensions (default 2)")
@@ -385,7 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--quiet", action="store_true", help="no progress line")
     s.set_defaults(func=cmd_search)
 
-    s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'")
+    s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'",
+                       epilog="examples:\n  " + 'ldsample discrepancy pts.npy --method star --detail\n  ldsample points sobol -n 64 | ldsample discrepancy - --method centered', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("file")
     s.add_argument("--method", default="star",
                    choices=list(METHODS))
@@ -398,28 +402,30 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--detail", action="store_true", help="also the extremal box and whether the value is exact")
     s.set_defaults(func=cmd_discrepancy)
 
-    s = sub.add_parser("spectrum", help="periodogram, radial power and anisotropy of 2D points, as a PNG")
+    s = sub.add_parser("spectrum", help="periodogram, radial power and anisotropy of 2D points, as a PNG",
+                       epilog="examples:\n  " + 'ldsample spectrum --generator sobol --scramble owen -n 1024 --realizations 8 -o spectrum.png\n  ldsample spectrum pts.npy -o spectrum.png', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("file", nargs="?", default=None, help="points (txt, csv, npy, '-'); or use --generator")
     s.add_argument("--generator", default=None, help="draw the points from a generator instead")
     s.add_argument("-n", type=_pos_int, default=None, help="--generator: points per realization")
     s.add_argument("--realizations", type=_pos_int, default=1, help="--generator: periodograms averaged (seeds seed..)")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--seed", type=_nonneg_int, default=1, help="--generator: seed of the first realization (default 1)")
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
     s.add_argument("--size", type=_pos_int, default=128, help="frequencies per axis (even, default 128)")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_spectrum)
 
-    s = sub.add_parser("render", help="render the zone plate, the test scene or the soft-shadow light scene, and measure its error")
+    s = sub.add_parser("render", help="render the zone plate, the test scene or the soft-shadow light scene, and measure its error",
+                       epilog="examples:\n  " + 'ldsample render zoneplate --sampler sobol --scramble owen --strategy scramble --spp 16 -o zp.png\n  ldsample render scene --sampler halton --strategy shift --spp 64 --size 256 -o scene.png', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("scene", choices=list(SCENES))
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
     s.add_argument("--scramble", default="none")
-    s.add_argument("--strategy", default="same", choices=list(STRATEGIES))
+    s.add_argument("--strategy", default="same", choices=list(STRATEGIES), help="how pixels get their samples (default same; see the README)")
     s.add_argument("--tables", type=_pos_int, default=None, help="table strategy: patterns K (default 16)")
     s.add_argument("--table-xor", action="store_true", help="table strategy: per-pixel XOR scramble on top")
-    s.add_argument("--spp", type=_pos_int, required=True)
-    s.add_argument("--size", type=_pos_int, default=512)
-    s.add_argument("--seed", type=_nonneg_int, default=0)
+    s.add_argument("--spp", type=_pos_int, required=True, help="samples per pixel")
+    s.add_argument("--size", type=_pos_int, default=512, help="image width and height in pixels (default 512)")
+    s.add_argument("--seed", type=_nonneg_int, default=0, help="seed of the image's randomization (default 0)")
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
     s.add_argument("--reference", default="exact", choices=["exact", "jittered-256"],
                    help="exact (zone plate) / converged (scene), or the paper's jittered 256 spp")
@@ -428,13 +434,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", default=None, help="write the metrics here")
     s.set_defaults(func=cmd_render)
 
-    s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)")
+    s = sub.add_parser("reproduce", help="re-run the paper's experiments (quick by default)",
+                       epilog="examples:\n  " + 'ldsample reproduce                      # quick preset into ldsample-out/ (about a minute cold)\n  ldsample reproduce --tiny --out /tmp/r\n  ldsample reproduce --resume --only render lighting', formatter_class=argparse.RawDescriptionHelpFormatter)
     g = s.add_mutually_exclusive_group()
     g.add_argument("--quick", action="store_true", help="reduced sizes (default)")
     g.add_argument("--full", action="store_true", help="the paper's sizes")
     g.add_argument("--tiny", action="store_true", help="smallest sizes, for tests")
     s.add_argument("--out", default="ldsample-out", help="output folder (default ldsample-out)")
-    s.add_argument("--seed", type=_nonneg_int, default=1)
+    s.add_argument("--seed", type=_nonneg_int, default=1, help="seed of every randomized experiment (default 1)")
     s.add_argument("--only", nargs="+", default=None, metavar="SECTION",
                    help="figures, discrepancy, render, convergence, lighting, spectra")
     s.add_argument("--jobs", type=_pos_int, default=None, help="worker threads (default: all cores)")
