@@ -259,3 +259,22 @@ def test_ignored_options_warn():
 def test_every_subcommand_has_examples(cmd):
     r = subprocess.run([sys.executable, "-m", "ldsample", cmd, "--help"], capture_output=True, text=True)
     assert r.returncode == 0 and "examples:" in r.stdout and f"ldsample {cmd}" in r.stdout
+
+
+def test_progress_is_plain_lines_off_a_terminal():
+    """Long commands were silent (the first `render scene` took two minutes building its
+    reference with no output)."""
+    import io
+
+    from ldsample._progress import Progress
+
+    s = io.StringIO()
+    with Progress(3, "building", stream=s, delay=0.0) as p:
+        for _ in range(3):
+            p.advance()
+    out = s.getvalue()
+    assert "building: 3/3 (100%)" in out and "\r" not in out
+    quiet = io.StringIO()
+    with Progress(3, "fast", stream=quiet) as p:  # finished within the 2 s delay: nothing shown
+        p.advance(3)
+    assert quiet.getvalue() == ""

@@ -289,7 +289,7 @@ def cmd_render(a: argparse.Namespace) -> None:
     a.reference_spp = 4096 if a.reference_spp is None else a.reference_spp
     img, stats = render(a.scene, a.sampler, a.spp, size=a.size, strategy=a.strategy, scramble=a.scramble,
                         seed=a.seed, tables=a.tables, table_xor=a.table_xor, **_parse_params(a.param))
-    ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp)
+    ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp, progress=sys.stderr)
     out = Path(a.output)
     save_image(img, out)
     err_png = save_error_image(img - ref, out.with_name(out.stem + "_error.png"))

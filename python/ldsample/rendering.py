@@ -102,6 +102,7 @@ def reference(
     workers: int | None = None,
     cache: bool = True,
     detail: bool = False,
+    progress: Any = None,
 ) -> np.ndarray | tuple[np.ndarray, dict[str, Any]]:
     """The reference image of a scene.
 
@@ -109,7 +110,8 @@ def reference(
     ``scene`` a converged render: `realizations` independent Owen-scrambled Sobol renders of
     `spp` samples per pixel averaged, with the per-pixel standard error in the detail; cached on
     disk by scene version, size and parameters. ``kind="jittered-256"``: the paper's protocol,
-    one jittered render at 256 samples per pixel (seed 0)."""
+    one jittered render at 256 samples per pixel (seed 0). `progress`: a stream (e.g.
+    sys.stderr) to report the build of a converged reference on (a bar on a terminal)."""
     _check_scene(scene)
     w, h = (size, size) if isinstance(size, int) else size
     info: dict[str, Any] = {"scene": scene, "kind": kind, "width": w, "height": h}
@@ -132,8 +134,14 @@ def reference(
             mean, stored = got
             info.update(stored)
             return (mean, info) if detail else mean
-    imgs = [render(scene, "sobol", spp, size=(w, h), strategy="scramble", scramble="owen", seed=1000 + r,
-                   workers=workers, time_sampling=False)[0] for r in range(k)]
+    from ._progress import Progress
+
+    imgs = []
+    with Progress(k, f"building the {scene} reference ({k} x {spp} spp, cached afterwards)", stream=progress) as bar:
+        for r in range(k):
+            imgs.append(render(scene, "sobol", spp, size=(w, h), strategy="scramble", scramble="owen", seed=1000 + r,
+                               workers=workers, time_sampling=False)[0])
+            bar.advance()
     stack = np.stack(imgs)
     mean = stack.mean(0)
     se = stack.std(0, ddof=1) / math.sqrt(k)
