@@ -278,3 +278,24 @@ def test_progress_is_plain_lines_off_a_terminal():
     with Progress(3, "fast", stream=quiet) as p:  # finished within the 2 s delay: nothing shown
         p.advance(3)
     assert quiet.getvalue() == ""
+
+
+def test_points_in_chunks_with_start():
+    """The memory hint said 'generate in chunks with a start index' and there was none."""
+    import numpy as np
+
+    whole = ldsample.points("sobol", 96, 3, scramble="owen", seed=4)
+    parts = [ldsample.points("sobol", 32, 3, scramble="owen", seed=4, start=s) for s in (0, 32, 64)]
+    assert np.array_equal(np.vstack(parts), whole)
+    assert np.array_equal(ldsample.points("hammersley", 5, 2, start=10, size=20), ldsample.points("hammersley", 20, 2)[10:15])
+    r = subprocess.run([sys.executable, "-m", "ldsample", "points", "halton", "-n", "2", "--start", "3"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.splitlines()[0].split()[0] == repr(0.75)
+
+
+@pytest.mark.parametrize("preset", ["lewis-payne", "r250", "m521", "m607", "m1279"])
+def test_fushimi_tezuka_equals_the_classic_init_for_the_presets(preset):
+    """Documented in `ldsample list` and the README: the presets' classic offsets are
+    already maximally equidistributed, so the rank-checked init keeps them."""
+    a = ldsample.points("gfsr", 500, 2, preset=preset)
+    assert np.array_equal(a, ldsample.points("gfsr", 500, 2, preset=preset, init="fushimi-tezuka"))
+    assert "equal to lewis-payne" in {p[0]: p[2] for p in ldsample.catalogue()[[g["name"] for g in ldsample.catalogue()].index("gfsr")]["params"]}["init"]

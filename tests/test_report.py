@@ -201,3 +201,13 @@ def test_a_killed_run_leaves_the_previous_report_and_resume_completes(report, tm
     assert json.loads((r / "summary.json").read_text())["complete"]
     reproduce.run(r, preset="tiny", log=lambda s: None, progress=False, resume=True)
     assert json.loads((r / "summary.json").read_text())["complete"]
+
+
+def test_a_second_reproduce_into_the_same_folder_is_refused(tmp_path):
+    import fcntl
+
+    with open(tmp_path / ".lock", "a+") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(RuntimeError, match="another `ldsample reproduce` is writing"):
+            reproduce.run(tmp_path, preset="tiny", log=lambda s: None, progress=False, only=["figures"])
+    reproduce.run(tmp_path, preset="tiny", log=lambda s: None, progress=False, only=["figures"])

@@ -85,14 +85,17 @@ def points(
     seed: int | None = None,
     dtype: Any = np.float64,
     workers: int | None = None,
+    start: int = 0,
     **params: Any,
 ) -> np.ndarray:
-    """The first n points of generator `name` in [0, 1)^d as an (n, d) array.
+    """The first n points of generator `name` in [0, 1)^d as an (n, d) array (with `start`:
+    rows start..start+n, so a long sequence can be generated in chunks).
 
     `scramble` names a randomization (see `ldsample.catalogue()`), `seed` makes it
     reproducible on every platform and thread count; extra keyword arguments are the
     generator's parameters (e.g. ``bits=64`` for Sobol, ``radius=0.05`` for Poisson disk).
-    For point sets (hammersley, jittered, n-rooks, poisson-disk) n is the set size N.
+    For point sets (hammersley, jittered, n-rooks, poisson-disk) n is the set size N, unless
+    ``size=N`` is given (then rows start..start+n of the N-point set).
 
     >>> import ldsample
     >>> ldsample.points("sobol", 4, 2)
@@ -109,7 +112,8 @@ def points(
     dt = check_dtype(dtype)
     scramble = check_scramble(scramble)
     w = check_workers(workers)
+    start = check_int(start, "start", 0)
     gen = _core.Generator(name, d, scramble, seed, max(n, 1), params)
     if n == 0:
         return np.empty((0, d), dtype=dt)
-    return gen.fill(0, n, dt, w)
+    return gen.fill(start, n, dt, w)

@@ -59,7 +59,7 @@ def cmd_points(a: argparse.Namespace) -> None:
         _warn(f"--seed has no effect: {a.name} without --scramble is deterministic")
 
     fmt = _output_format(a.format, a.output)
-    pts = points(a.name, a.n, a.d, scramble=a.scramble, seed=a.seed, dtype=a.dtype, **_parse_params(a.param))
+    pts = points(a.name, a.n, a.d, scramble=a.scramble, seed=a.seed, dtype=a.dtype, start=a.start, **_parse_params(a.param))
     if a.output is not None:
         Path(a.output).parent.mkdir(parents=True, exist_ok=True)
     if fmt == "npy":
@@ -353,6 +353,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("-d", type=_pos_int, default=2, help="dimensions (default 2)")
     s.add_argument("--scramble", default="none", help="randomization (see 'ldsample list')")
     s.add_argument("--seed", type=_nonneg_int, default=None, help="seed of the randomization (default: fresh entropy)")
+    s.add_argument("--start", type=_nonneg_int, default=0, help="first row (default 0): generate a long sequence in chunks")
     s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="generator parameter")
     s.add_argument("--dtype", default="float64", choices=["float64", "float32", "uint32", "uint64"], help="output type (integers: the construction's words; default float64)")
     s.add_argument("--format", default=None, choices=["txt", "csv", "npy"],

@@ -97,9 +97,6 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
     preset and seed. Every file is written atomically; a run that fails or is interrupted
     never replaces a complete report: its partial report goes beside it
     (`index.partial.html`). Ctrl-C stops after writing a valid partial report, then re-raises."""
-    from .._io import write_text_atomic
-    from ..report import write_report
-
     if preset not in PRESETS:
         raise ValueError(f"unknown preset '{preset}'; allowed: {', '.join(PRESETS)}")
     if not str(out).strip():
@@ -112,6 +109,34 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
     out.mkdir(parents=True, exist_ok=True)
     cache = out / ".cache"
     cache.mkdir(exist_ok=True)
+    lock = _lock(out)
+    try:
+        return _run_locked(out, cache, preset, seed, only, chosen, log, resume, progress)
+    finally:
+        lock.close()
+
+
+def _lock(out: Path):
+    """An exclusive lock on `out/.lock` for the run: a second reproduce into the same folder
+    is refused at once rather than interleaving its files with the first's."""
+    fh = open(out / ".lock", "a+")
+    try:
+        import fcntl
+
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except ImportError:  # pragma: no cover - not POSIX: no lock
+        return fh
+    except OSError:
+        fh.close()
+        raise RuntimeError(f"another `ldsample reproduce` is writing into {out}; wait for it to finish or use another --out") from None
+    return fh
+
+
+def _run_locked(out: Path, cache: Path, preset: str, seed: int, only: list[str] | None, chosen: list[str],
+                log: Callable[[str], None], resume: bool, progress: bool) -> Path:
+    from .._io import write_text_atomic
+    from ..report import write_report
+
     existing = _read_summary(out / "summary.json")
     summary = {
         "ldsample": __version__,

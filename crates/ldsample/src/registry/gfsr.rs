@@ -24,7 +24,7 @@ pub(crate) fn entries() -> Vec<Entry> {
                 param("p", "from preset", "degree of x^p + x^q + 1 (give with q)"),
                 param("q", "from preset", "middle exponent of x^p + x^q + 1"),
                 param("bits", "32", "word size L, 32 or 64"),
-                param("init", "lewis-payne", "lewis-payne, fushimi-tezuka (k-distributed) or seeded (p words from PCG64)"),
+                param("init", "lewis-payne", "lewis-payne, fushimi-tezuka (k-distributed; equal to lewis-payne for every preset, whose classic offsets are already maximally distributed) or seeded (p words from PCG64)"),
                 param("delay", "100 p", "column delay of the Lewis-Payne / Fushimi-Tezuka initialisation"),
                 param("discard", "5000 p", "outputs skipped after initialisation (a jump, not a loop)"),
                 param("k", "p / resolution", "fushimi-tezuka: words equidistributed together"),

@@ -88,7 +88,7 @@ pub fn check_output(n: u64, d: u64, elem_bytes: u64) -> Result<usize> {
     if bytes > limit {
         return Err(Error::too_large(format!(
             "output of n={n} x d={d} ({}) exceeds the memory limit of {} (80% of the memory this process may use: \
-             available memory, ulimit -v and the cgroup limit; or LDSAMPLE_MAX_BYTES); request fewer points or dimensions",
+             available memory, ulimit -v and the cgroup limit; or LDSAMPLE_MAX_BYTES); request fewer points or dimensions, or generate in chunks (points(..., start=), --start)",
             human_bytes(bytes),
             human_bytes(limit)
         )));
