@@ -187,8 +187,8 @@ def _read_npy(path: str) -> np.ndarray:
         if "pickle" in str(exc).lower():
             raise UserError(f"'{path}' holds Python objects, not numbers; save the points as a float array") from None
         raise UserError(f"cannot read '{path}' as a .npy array: {exc}") from None
-    except (OSError, EOFError) as exc:
-        raise UserError(f"cannot read '{path}' as a .npy array: {exc}") from None
+    except Exception as exc:  # a damaged header or body: NumPy raises many kinds (found by fuzzing)
+        raise UserError(f"cannot read '{path}' as a .npy array ({type(exc).__name__}: {exc})") from None
     if not isinstance(a, np.ndarray) or a.dtype.kind not in "iuf":
         raise UserError(f"'{path}' holds {getattr(a, 'dtype', type(a))} values; points must be real numbers (float or integer)")
     return a

@@ -168,8 +168,6 @@ def _read_reference(path, key: str, shape: tuple[int, int]):
     """A cached reference (mean image, info), or None when the entry is truncated, empty,
     foreign (another key), of the wrong shape or dtype, or fails its checksum: such an entry
     is recomputed and overwritten."""
-    import zipfile
-
     try:
         with np.load(path, allow_pickle=False) as z:
             if str(z["key"]) != key:
@@ -177,7 +175,7 @@ def _read_reference(path, key: str, shape: tuple[int, int]):
             mean = np.array(z["mean"])
             info = json.loads(str(z["info"]))
             checksum = str(z["checksum"]) if "checksum" in z.files else None
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, json.JSONDecodeError):
+    except Exception:  # any damage (zip, zlib, header, JSON: found by fuzzing) means recompute
         return None
     if mean.shape != shape or mean.dtype != np.float64 or not isinstance(info, dict) or checksum != _checksum(mean):
         return None
