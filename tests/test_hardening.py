@@ -299,3 +299,13 @@ def test_fushimi_tezuka_equals_the_classic_init_for_the_presets(preset):
     a = ldsample.points("gfsr", 500, 2, preset=preset)
     assert np.array_equal(a, ldsample.points("gfsr", 500, 2, preset=preset, init="fushimi-tezuka"))
     assert "equal to lewis-payne" in {p[0]: p[2] for p in ldsample.catalogue()[[g["name"] for g in ldsample.catalogue()].index("gfsr")]["params"]}["init"]
+
+
+def test_numpy_generators_are_accepted_as_seeds():
+    """points() refused numpy.random.Generator seeds that ldsample.scipy accepts."""
+    a = ldsample.points("sobol", 8, 2, scramble="owen", seed=np.random.default_rng(5))
+    b = ldsample.points("sobol", 8, 2, scramble="owen", seed=np.random.default_rng(5))
+    assert np.array_equal(a, b)
+    assert ldsample.points("halton", 4, 2, scramble="owen", seed=np.random.SeedSequence(3)).shape == (4, 2)
+    with pytest.raises(TypeError):
+        ldsample.points("sobol", 4, 2, scramble="owen", seed=1.5)

@@ -37,9 +37,14 @@ def check_int(value: Any, name: str, minimum: int = 0, maximum: int = 2**64 - 1)
 
 
 def check_seed(seed: Any) -> int | None:
-    """None (fresh entropy) or an integer in [0, 2^64)."""
+    """None (fresh entropy), an integer in [0, 2^64), or (as SciPy accepts) a
+    `numpy.random.Generator` / `SeedSequence`, which gives one 64-bit seed drawn from it."""
     if seed is None:
         return None
+    if isinstance(seed, np.random.Generator):
+        return int(seed.integers(0, _SEED_LIMIT, dtype=np.uint64))
+    if isinstance(seed, np.random.SeedSequence):
+        return int(seed.generate_state(1, dtype=np.uint64)[0])
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"seed must be an integer in [0, 2**64) or None; got {type(seed).__name__}")
     seed = int(seed)
