@@ -9,6 +9,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ._io import atomic_target
 from .metrics import METHODS
 from .rendering import SCENES, STRATEGIES
 
@@ -65,7 +66,8 @@ def cmd_points(a: argparse.Namespace) -> None:
     if fmt == "npy":
         if a.output is None:
             raise UserError("--format npy needs -o FILE (binary output)")
-        _write_atomic(Path(a.output), lambda f: np.save(f, pts))
+        with atomic_target(a.output) as tmp:
+            np.save(tmp, pts)
         return
     if fmt == "csv":
         header = ",".join(f"x{j}" for j in range(pts.shape[1]))
@@ -75,7 +77,8 @@ def cmd_points(a: argparse.Namespace) -> None:
     if a.output is None:
         sys.stdout.write(text)
     else:
-        _write_atomic(Path(a.output), lambda f: f.write(text.encode()))
+        with atomic_target(a.output) as tmp:
+            tmp.write_text(text)
 
 
 def _output_format(given: str | None, output: str | None) -> str:
@@ -89,25 +92,6 @@ def _output_format(given: str | None, output: str | None) -> str:
         raise UserError(f"--format {given} contradicts the file name '{output}' ({ext or 'no extension'}); "
                         f"drop --format (the extension decides) or name the file *.{given}")
     return given
-
-
-def _write_atomic(path: Path, write) -> None:
-    """Writes through a temporary file beside `path`, then renames it over: a failed write
-    never leaves a half file (or destroys the previous one)."""
-    import os
-    import tempfile
-
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 def cmd_plot(a: argparse.Namespace) -> None:

@@ -2,7 +2,7 @@
 //! full-period GFSR sets, each composed with a digital randomizer.
 
 use crate::error::{Error, Result};
-use crate::randomize::{Base2Kind, DigitalRandomizer, DigitalShift, Lms, NestedShuffle, NoRandomizer, Owen};
+use crate::randomize::{Base2Kind, DigitalShift, Lms, NestedShuffle, NoRandomizer, Owen};
 use crate::registry::params::{param, GeneratorInfo, ParamReader};
 use crate::registry::stream::{OutWord, Stream};
 use crate::registry::{Built, Entry, Request};
@@ -19,21 +19,11 @@ where
     f64: crate::util::word::FromWord<S::Word>,
     f32: crate::util::word::FromWord<S::Word>,
 {
-    fn boxed<S, R>(seq: S, rand: R) -> Arc<dyn Stream>
-    where
-        S: DigitalSequence + 'static,
-        S::Word: OutWord,
-        f64: crate::util::word::FromWord<S::Word>,
-        f32: crate::util::word::FromWord<S::Word>,
-        R: DigitalRandomizer,
-    {
-        Arc::new(Scrambled::new(seq, rand))
-    }
     match kind {
-        Base2Kind::None => boxed(seq, NoRandomizer),
-        Base2Kind::DigitalShift => boxed(seq, DigitalShift::new(seed)),
-        Base2Kind::Owen => boxed(seq, Owen::new(seed)),
-        Base2Kind::Lms => boxed(lms_seq(seq), Lms::new(seed).shift()),
+        Base2Kind::None => Arc::new(Scrambled::new(seq, NoRandomizer)),
+        Base2Kind::DigitalShift => Arc::new(Scrambled::new(seq, DigitalShift::new(seed))),
+        Base2Kind::Owen => Arc::new(Scrambled::new(seq, Owen::new(seed))),
+        Base2Kind::Lms => Arc::new(Scrambled::new(lms_seq(seq), Lms::new(seed).shift())),
     }
 }
 
@@ -98,7 +88,7 @@ pub(crate) fn gfsr_set() -> Vec<Entry> {
             integer: Some("uint32 (top-aligned words)"),
             max_dim: 32,
         },
-        size_rule: Some(|n, _| if n.is_power_of_two() && n >= 4 { Ok(()) } else { Err(Error::invalid(format!("gfsr-set: N must be a power of two >= 4 (N = 2^m); got {n}"))) }),
+        size_rule: Some(check_set_size),
         build: |r| {
             let n = r.need_size()?;
             let kind = Base2Kind::parse(r.scramble)?;
@@ -109,10 +99,17 @@ pub(crate) fn gfsr_set() -> Vec<Entry> {
     }]
 }
 
-fn build_set(rd: &ParamReader, n: u64, d: usize) -> Result<GfsrSet> {
-    if !n.is_power_of_two() || n < 4 {
-        return Err(Error::invalid(format!("gfsr-set: N must be a power of two >= 4 (N = 2^m); got {n}")));
+/// The sizes a full-period set has: N = 2^m, m >= 2.
+fn check_set_size(n: u64, _d: usize) -> Result<()> {
+    if n.is_power_of_two() && n >= 4 {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!("gfsr-set: N must be a power of two >= 4 (N = 2^m); got {n}")))
     }
+}
+
+fn build_set(rd: &ParamReader, n: u64, d: usize) -> Result<GfsrSet> {
+    check_set_size(n, d)?;
     let m = n.trailing_zeros() as usize;
     let bits = match rd.int("bits")? {
         None => None,

@@ -80,6 +80,13 @@ fn entries() -> &'static [Entry] {
     })
 }
 
+/// The entry of generator `name`, or an error listing the names there are.
+fn entry(name: &str) -> Result<&'static Entry> {
+    entries().iter().find(|e| e.info.name == name).ok_or_else(|| {
+        Error::unknown(format!("unknown generator '{name}'; allowed: {}", catalogue().iter().map(|g| g.name).collect::<Vec<_>>().join(", ")))
+    })
+}
+
 /// Every generator, with its randomizations and parameters (built once per process).
 pub fn catalogue() -> &'static [GeneratorInfo] {
     static C: OnceLock<Vec<GeneratorInfo>> = OnceLock::new();
@@ -90,8 +97,7 @@ pub fn catalogue() -> &'static [GeneratorInfo] {
 /// fibonacci: a Fibonacci number; gfsr-set: a power of two), without building it; the error
 /// says what is allowed.
 pub fn check_size(name: &str, n: u64, d: usize) -> Result<()> {
-    let e = entries().iter().find(|e| e.info.name == name).ok_or_else(|| Error::unknown(format!("unknown generator '{name}'")))?;
-    match e.size_rule {
+    match entry(name)?.size_rule {
         Some(rule) => rule(n, d),
         None => Ok(()),
     }
@@ -119,9 +125,7 @@ impl Generator {
     /// Builds generator `name` in d dimensions. `size` is N for point sets (None: an error for
     /// them). `seed` None draws a fresh seed (ansi-rand: C's default 1).
     pub fn new(name: &str, d: usize, scramble: &str, seed: Option<u64>, size: Option<u64>, params: &Params) -> Result<Self> {
-        let entry = entries().iter().find(|e| e.info.name == name).ok_or_else(|| {
-            Error::unknown(format!("unknown generator '{name}'; allowed: {}", catalogue().iter().map(|g| g.name).collect::<Vec<_>>().join(", ")))
-        })?;
+        let entry = entry(name)?;
         let info = &entry.info;
         if d == 0 {
             return Err(Error::invalid(format!("{name}: d must be >= 1")));
