@@ -280,6 +280,36 @@ def test_progress_is_plain_lines_off_a_terminal():
     assert quiet.getvalue() == ""
 
 
+def _counts(call):
+    seen = []
+    out = call(lambda done, total: seen.append((done, total)))
+    return out, seen
+
+
+@pytest.mark.parametrize("job", ["star3d", "l2", "render", "spectrum"])
+def test_long_rust_calls_report_progress_and_the_same_result(job):
+    """The core's long loops were silent: a 3D exact discrepancy of 20000 points ran 41 s with
+    no output. They now count their work off for a bar; the counts rise to the total and the
+    result is the one without a bar."""
+    rng = np.random.default_rng(3)
+    x3, x2, x5 = rng.random((3000, 3)), rng.random((3000, 2)), rng.random((8000, 5))
+    calls = {
+        "star3d": lambda cb: ldsample.discrepancy(x3, "star", progress=cb),
+        "l2": lambda cb: ldsample.discrepancy(x5, "centered", progress=cb),
+        "render": lambda cb: ldsample.render("zoneplate", "sobol", 256, size=512, progress=cb)[0],
+        "spectrum": lambda cb: ldsample.periodogram(x2, 256, progress=cb),
+    }
+    plain = {k: v(False) for k, v in calls.items()}
+    got, seen = _counts(calls[job])
+    assert seen, "no progress reported"
+    assert all(a[0] <= b[0] for a, b in zip(seen, seen[1:])), seen
+    assert seen[-1][0] == seen[-1][1] > 0
+    if plain[job] is not None:
+        assert np.array_equal(np.asarray(got), np.asarray(plain[job]))
+    with pytest.raises(TypeError, match="progress must be"):
+        ldsample.discrepancy(x3[:10], "star", progress="yes")
+
+
 def test_points_in_chunks_with_start():
     """The memory hint said 'generate in chunks with a start index' and there was none."""
     import numpy as np
@@ -309,3 +339,22 @@ def test_numpy_generators_are_accepted_as_seeds():
     assert ldsample.points("halton", 4, 2, scramble="owen", seed=np.random.SeedSequence(3)).shape == (4, 2)
     with pytest.raises(TypeError):
         ldsample.points("sobol", 4, 2, scramble="owen", seed=1.5)
+
+
+def test_one_rule_for_defaults_and_1d_arrays(tmp_path):
+    """points() defaulted to no scrambling and Sobol() to scrambling with the rule written
+    nowhere; a 1-D array was n 1-D points to `discrepancy` but one point to the warps."""
+    import ldsample.scipy as lq
+
+    assert np.array_equal(ldsample.points("sobol", 8, 2), ldsample.points("sobol", 8, 2, scramble="none"))
+    assert np.array_equal(ldsample.Sobol(2, seed=4).random(8), ldsample.Sobol(2, scramble="lms", seed=4).random(8))
+    assert not np.array_equal(lq.Sobol(2, seed=4).random(8), ldsample.points("sobol", 8, 2))  # scrambled, as SciPy
+    # a 1-D array is one point: warps give one result without a row axis
+    s = ldsample.warps.uniform_sphere
+    one = s([0.25, 0.5])
+    assert one.shape == (3,) and np.allclose(one, s([[0.25, 0.5]])[0])
+    assert np.allclose(s.inverse(one), [0.25, 0.5]) and np.ndim(s.pdf(one)) == 0
+    # metrics need a set: the 1-D array is refused with the reshape that was meant
+    with pytest.raises(ValueError, match=r"x\[:, None\] for 5 points in 1D"):
+        ldsample.discrepancy(np.linspace(0.1, 0.9, 5))
+    assert ldsample.discrepancy(np.linspace(0.1, 0.9, 5)[:, None]) == pytest.approx(0.1)

@@ -96,8 +96,10 @@ def points(
     """The first n points of generator `name` in [0, 1)^d as an (n, d) array (with `start`:
     rows start..start+n, so a long sequence can be generated in chunks).
 
-    `scramble` names a randomization (see `ldsample.catalogue()`), `seed` makes it
-    reproducible on every platform and thread count; extra keyword arguments are the
+    `scramble` names a randomization (see `ldsample.catalogue()`); the default ``"none"`` is
+    the sequence as defined (the engine classes such as `ldsample.Sobol` default to SciPy's
+    ``scramble=True`` instead: README, Conventions). `seed` makes it reproducible on every
+    platform and thread count; extra keyword arguments are the
     generator's parameters (e.g. ``bits=64`` for Sobol, ``radius=0.05`` for Poisson disk).
     For point sets (hammersley, jittered, n-rooks, poisson-disk) n is the set size N, unless
     ``size=N`` is given (then rows start..start+n of the N-point set).

@@ -3,8 +3,10 @@ returns) when stderr is a file or a pipe. Silent for jobs that finish within two
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import time
+from typing import Any, Callable, Iterator
 
 
 class Progress:
@@ -38,6 +40,13 @@ class Progress:
         self._bar.start()
         self._task = self._bar.add_task(self.label, total=self.total, completed=self.done)
 
+    def update(self, done: int, total: int) -> None:
+        """Sets the count (for work whose total grows as it is discovered)."""
+        self.total = max(1, total)
+        if self._bar is not None:
+            self._bar.update(self._task, total=self.total)
+        self.advance(done - self.done)
+
     def advance(self, k: int = 1) -> None:
         self.done += k
         if self.stream is None:
@@ -61,3 +70,24 @@ class Progress:
     def __exit__(self, *exc) -> None:
         if self._bar is not None:
             self._bar.stop()
+
+
+@contextlib.contextmanager
+def reporter(progress: Any, label: str) -> Iterator[Callable[[int, int], None] | None]:
+    """The `progress=` argument of a long call as the callback the core wants: False/None
+    gives None (silent), True a `Progress` bar on stderr (shown after two seconds), and a
+    callable f(done, total) is passed through.
+
+    >>> with reporter(False, "x") as cb:
+    ...     cb is None
+    True
+    """
+    if progress is None or progress is False:
+        yield None
+    elif progress is True:
+        with Progress(1, label) as bar:
+            yield bar.update
+    elif callable(progress):
+        yield progress
+    else:
+        raise TypeError(f"progress must be True, False or a callable f(done, total); got {progress!r}")

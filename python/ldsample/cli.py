@@ -9,7 +9,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._io import atomic_target
+from ._io import atomic_target, write_text_atomic
 from .metrics import METHODS
 from .rendering import SCENES, STRATEGIES
 
@@ -212,7 +212,7 @@ def cmd_discrepancy(a: argparse.Namespace) -> None:
 
     x = _read_points(a.file)
     # options that do not apply are passed on, so the library refuses them with its reason
-    kw = {"detail": True}
+    kw = {"detail": True, "progress": True}
     if a.count:
         kw["normalized"] = False
     if a.squared is not None:
@@ -239,7 +239,7 @@ def cmd_spectrum(a: argparse.Namespace) -> None:
         if given:
             raise UserError(f"{', '.join(given)} apply to --generator; a points FILE is used as it is")
         x = _read_points(a.file)
-        p = periodogram(x, a.size)
+        p = periodogram(x, a.size, progress=True)
         title = f"{Path(a.file).name}: N = {len(x)}"
     else:
         from . import points
@@ -248,7 +248,7 @@ def cmd_spectrum(a: argparse.Namespace) -> None:
             raise UserError("--generator needs -n (points per realization)")
         sets = [points(a.generator, a.n, 2, scramble=a.scramble, seed=a.seed + k, **_parse_params(a.param))
                 for k in range(a.realizations)]
-        p = periodogram(sets, a.size)
+        p = periodogram(sets, a.size, progress=True)
         title = f"{a.generator} ({a.scramble}): N = {a.n}, {a.realizations} realization(s)"
     print(plot_spectrum(p, radial_spectrum(p), a.output, title=title))
 
@@ -272,7 +272,7 @@ def cmd_render(a: argparse.Namespace) -> None:
     a.tables = 16 if a.tables is None else a.tables
     a.reference_spp = 4096 if a.reference_spp is None else a.reference_spp
     img, stats = render(a.scene, a.sampler, a.spp, size=a.size, strategy=a.strategy, scramble=a.scramble,
-                        seed=a.seed, tables=a.tables, table_xor=a.table_xor, **_parse_params(a.param))
+                        seed=a.seed, tables=a.tables, table_xor=a.table_xor, progress=True, **_parse_params(a.param))
     ref = reference(a.scene, a.size, kind=a.reference, spp=a.reference_spp, progress=sys.stderr)
     out = Path(a.output)
     save_image(img, out)
@@ -280,7 +280,7 @@ def cmd_render(a: argparse.Namespace) -> None:
     stats.update({"reference": a.reference, "rmse": rmse(img, ref), "rmse_255": rmse(img, ref, scale=255.0),
                   "image": str(out), "error_image": str(err_png)})
     if a.json:
-        Path(a.json).write_text(json.dumps(stats, indent=2))
+        write_text_atomic(Path(a.json), json.dumps(stats, indent=2))
     print(f"{out}: rmse {stats['rmse']:.6g} ({stats['rmse_255']:.4g} on 0-255), render {stats['render_seconds']:.3f} s, "
           f"{stats['threads']} threads")
 

@@ -2,7 +2,9 @@
 `random(n)`, `random_base2(m)`, `fast_forward(n)`, `reset()`, `num_generated`.
 
 Every draw is random access into one fixed stream, so `fast_forward` costs nothing and
-drawing 10 then 6 points equals drawing 16.
+drawing 10 then 6 points equals drawing 16. As in SciPy, engines default to
+``scramble=True``; the function `ldsample.points` defaults to the unrandomized sequence
+(README, Conventions).
 """
 
 from __future__ import annotations

@@ -19,6 +19,7 @@ import numpy as np
 
 from . import _core
 from ._api import check_workers
+from ._progress import reporter
 
 # the method lists come from the core: (name, "sup" or "l2")
 _ALL, PIXEL_METHODS = _core.methods()
@@ -29,7 +30,8 @@ METHODS = tuple(m for m, _ in _ALL)
 
 def as_points(x: Any, what: str = "x") -> np.ndarray:
     """An (n, d) float64 C array in [0, 1], or a ValueError that says what is wrong. Boolean
-    and complex arrays are refused, not converted."""
+    and complex arrays are refused, not converted; so is a 1-D array, which ldsample reads
+    as one point (the last axis holds coordinates), with the reshape that was meant."""
     kind = getattr(getattr(x, "dtype", None), "kind", None)
     if kind == "b":
         raise ValueError(f"{what} is a boolean array; points must be real numbers in [0, 1]")
@@ -40,7 +42,10 @@ def as_points(x: Any, what: str = "x") -> np.ndarray:
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{what} must be a numeric (n, d) array: {exc}") from None
     if a.ndim == 1:
-        a = a[:, None]
+        # one rule for 1-D arrays in ldsample: the last axis holds a point's coordinates, so
+        # (k,) is one point; a metric of a single point is almost surely a shape mistake
+        raise ValueError(f"{what} has shape {a.shape}, one point; a point set is an (n, d) array: "
+                         f"{what}[:, None] for {a.shape[0]} points in 1D, {what}[None, :] for one point in {a.shape[0]}D")
     if a.ndim != 2:
         raise ValueError(f"{what} must have shape (n, d); got shape {a.shape}")
     if a.shape[0] == 0 or a.shape[1] == 0:
@@ -66,6 +71,7 @@ def discrepancy(
     iterations: int | None = None,
     seed: int = 0,
     workers: int | None = None,
+    progress: Any = False,
 ) -> float | dict[str, Any]:
     """The discrepancy of the points `x` (shape (n, d), in [0, 1]).
 
@@ -81,6 +87,8 @@ def discrepancy(
 
     ``normalized=False`` gives the count form N * D (the paper's), for the star-type methods.
     ``detail=True`` returns a dict with the value, whether it is exact, and the extremal box.
+    ``progress=True`` shows a bar on stderr for a long call (exact star in d >= 3, direct L2
+    sums); a callable f(done, total) receives the counts instead. Ctrl-C stops any call.
     """
     if method not in METHODS:
         raise ValueError(f"unknown discrepancy method '{method}'; allowed: {', '.join(METHODS)}")
@@ -89,7 +97,8 @@ def discrepancy(
     w = check_workers(workers)
     if iterations is not None and (not isinstance(iterations, int) or iterations < 1):
         raise ValueError(f"iterations must be an integer >= 1; got {iterations!r}")
-    raw, exact, corner, closed = _core.discrepancy(a, method, iterations, int(seed), w)
+    with reporter(progress, f"{method} discrepancy, {n} points in {d}D") as cb:
+        raw, exact, corner, closed = _core.discrepancy(a, method, iterations, int(seed), w, cb)
     info: dict[str, Any] = {"method": method, "n": n, "d": d, "exact": exact}
     if method in STAR_METHODS:
         if squared is not None:

@@ -22,6 +22,7 @@ import numpy as np
 
 from . import __version__, _core
 from ._api import check_int, check_seed, check_workers
+from ._progress import reporter
 
 # scene names, versions and pixel strategies come from the core
 SCENES = tuple(name for name, _, _ in _core.scenes())
@@ -48,6 +49,7 @@ def render(
     time_sampling: bool = True,
     tables: int = 16,
     table_xor: bool = False,
+    progress: Any = False,
     **params: Any,
 ) -> tuple[np.ndarray, dict[str, Any]]:
     """Renders `scene` ("zoneplate" or "scene") at `size` (an int or (width, height)) with
@@ -57,7 +59,8 @@ def render(
     over the image plane) or ``stream`` (pixel p takes rows p*spp.. of one sequence, as a
     pseudo-random generator is used) or ``table`` (the paper's lookup tables: `tables` = K
     precomputed patterns, pixel p uses pattern hash(p) mod K, `table_xor` adds a per-pixel XOR
-    scramble). Returns the image (height, width) in [0, 1] and timing stats."""
+    scramble). Returns the image (height, width) in [0, 1] and timing stats. ``progress=True``
+    shows a bar on stderr (a callable f(done, total) receives the counts instead)."""
     _check_scene(scene)
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy '{strategy}'; allowed: {', '.join(STRATEGIES)}")
@@ -65,8 +68,9 @@ def render(
     w, h = check_int(w, "width", 1), check_int(h, "height", 1)
     spp = check_int(spp, "spp", 1)
     seed = check_seed(seed) or 0
-    img, rs, ss, n, th = _core.render(scene, sampler, spp, w, h, strategy, scramble, seed, params, check_workers(workers),
-                                      time_sampling, check_int(tables, "tables", 1), bool(table_xor))
+    with reporter(progress, f"render {scene} {w}x{h} at {spp} spp") as cb:
+        img, rs, ss, n, th = _core.render(scene, sampler, spp, w, h, strategy, scramble, seed, params, check_workers(workers),
+                                          time_sampling, check_int(tables, "tables", 1), bool(table_xor), cb)
     stats = {
         "scene": scene, "sampler": sampler, "spp": spp, "width": w, "height": h, "strategy": strategy,
         "scramble": scramble, "seed": seed, "render_seconds": rs, "tables": tables if strategy == "table" else None,
@@ -137,11 +141,13 @@ def reference(
     from ._progress import Progress
 
     imgs = []
-    with Progress(k, f"building the {scene} reference ({k} x {spp} spp, cached afterwards)", stream=progress) as bar:
+    with Progress(k * h, f"building the {scene} reference ({k} x {spp} spp, cached afterwards)", stream=progress) as bar:
         for r in range(k):
+            # each render reports its rows: the bar moves k * h steps, not k
+            rows = lambda done, total, r=r: bar.update(r * h + done * h // max(total, 1), k * h)  # noqa: E731
             imgs.append(render(scene, "sobol", spp, size=(w, h), strategy="scramble", scramble="owen", seed=1000 + r,
-                               workers=workers, time_sampling=False)[0])
-            bar.advance()
+                               workers=workers, time_sampling=False, progress=rows if progress is not None else False)[0])
+            bar.update((r + 1) * h, k * h)
     stack = np.stack(imgs)
     mean = stack.mean(0)
     se = stack.std(0, ddof=1) / math.sqrt(k)

@@ -18,6 +18,7 @@ import numpy as np
 
 from . import _core
 from ._api import check_int, check_seed, check_workers
+from ._progress import reporter
 from .metrics import as_points
 
 
@@ -52,17 +53,19 @@ def pixel_discrepancy(
     }
 
 
-def periodogram(x: Any, size: int = 128, *, workers: int | None = None) -> np.ndarray:
+def periodogram(x: Any, size: int = 128, *, workers: int | None = None, progress: Any = False) -> np.ndarray:
     """P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N for integer k in [-size/2, size/2)^2, exact.
     Row index k1 + size/2 (k1 along x), column k2 + size/2. Pass a list of point sets to
-    average their periodograms."""
+    average their periodograms. ``progress=True`` shows a bar on stderr for a long call (a
+    callable f(done, total) receives the counts instead)."""
     if isinstance(x, (list, tuple)) and len(x) and np.ndim(x[0]) == 2:
-        return np.mean([periodogram(s, size, workers=workers) for s in x], axis=0)
+        return np.mean([periodogram(s, size, workers=workers, progress=progress) for s in x], axis=0)
     a = as_points(x)
     if a.shape[1] != 2:
         raise ValueError(f"periodogram needs 2D points (n, 2); got shape {a.shape}")
     size = check_int(size, "size", 2)
-    return _core.periodogram(a, size, check_workers(workers))
+    with reporter(progress, f"periodogram {size}x{size} of {a.shape[0]} points") as cb:
+        return _core.periodogram(a, size, check_workers(workers), cb)
 
 
 def radial_spectrum(p: np.ndarray) -> dict[str, np.ndarray]:

@@ -1,5 +1,7 @@
 """Warps from [0,1]^2 to disks, spheres, triangles and spherical polygons, each with its
 inverse and density, vectorised over (n, 2) arrays (the Rust core does the work in parallel).
+A 1-D array is one point, as everywhere in ldsample: ``uniform_sphere([0.5, 0.5])`` is a
+3-vector, ``uniform_sphere([[0.5, 0.5]])`` a (1, 3) array.
 
 >>> import numpy as np, ldsample
 >>> u = ldsample.points("sobol", 4, 2)
@@ -31,13 +33,21 @@ def _params(name: str, args: tuple) -> list[float]:
     return flat
 
 
-def _rows(x: Any, d: int, what: str) -> np.ndarray:
+def _rows(x: Any, d: int, what: str) -> tuple[np.ndarray, bool]:
+    """(n, d) rows and whether `x` was one point: the last axis holds a point's coordinates
+    (NumPy's gufunc rule, the package's one rule for 1-D arrays), so shape (d,) is one point
+    and its result has no row axis either."""
     a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
-    if a.ndim == 1 and a.shape[0] == d:
+    single = a.ndim == 1 and a.shape[0] == d
+    if single:
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != d:
-        raise ValueError(f"{what} must have shape (n, {d}); got {a.shape}")
-    return a
+        raise ValueError(f"{what} must have shape (n, {d}) (n points) or ({d},) (one point); got {a.shape}")
+    return a, single
+
+
+def _one(out: np.ndarray, single: bool) -> np.ndarray:
+    return out[0] if single else out
 
 
 class Warp:
@@ -50,10 +60,12 @@ class Warp:
         self.__doc__ = doc
 
     def __call__(self, u: Any, *params: Any, workers: int | None = None) -> np.ndarray:
-        return _core.warp(self.name, _rows(u, 2, "u"), _params(self.name, params), False, workers)
+        a, single = _rows(u, 2, "u")
+        return _one(_core.warp(self.name, a, _params(self.name, params), False, workers), single)
 
     def inverse(self, p: Any, *params: Any, workers: int | None = None) -> np.ndarray:
-        return _core.warp(self.name, _rows(p, self.out_dim, "p"), _params(self.name, params), True, workers)
+        a, single = _rows(p, self.out_dim, "p")
+        return _one(_core.warp(self.name, a, _params(self.name, params), True, workers), single)
 
     def measure(self, *params: Any) -> float:
         """Area or solid angle of the domain."""
@@ -61,7 +73,8 @@ class Warp:
 
     def pdf(self, p: Any, *params: Any) -> np.ndarray:
         """The density at each row of `p` (0 off the domain)."""
-        return _core.warp_pdf(self.name, _rows(p, self.out_dim, "p"), _params(self.name, params))
+        a, single = _rows(p, self.out_dim, "p")
+        return _one(_core.warp_pdf(self.name, a, _params(self.name, params)), single)
 
     def __repr__(self) -> str:
         return f"<warp {self.name}>"

@@ -16,6 +16,42 @@ fn to_py(e: Error) -> PyErr {
     }
 }
 
+/// Runs `f` without the GIL. With a callback, a watcher thread passes it the core's progress
+/// (done, total) about every 100 ms while `f` runs, and once more at the end; what the
+/// callback raises is ignored (a bar must never break a computation).
+fn watched<R: Send>(py: Python<'_>, progress: Option<&PyObject>, f: impl FnOnce() -> R + Send) -> R {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let Some(cb) = progress else { return py.allow_threads(f) };
+    let stop = AtomicBool::new(false);
+    let report = |last: &mut (u64, u64)| {
+        let now = ldsample::runtime::progress();
+        if now.1 > 0 && now != *last {
+            *last = now;
+            Python::with_gil(|py| {
+                let _ = cb.call1(py, now);
+            });
+        }
+    };
+    py.allow_threads(|| {
+        std::thread::scope(|s| {
+            let watcher = s.spawn(|| {
+                let mut last = (u64::MAX, u64::MAX);
+                while !stop.load(Ordering::Acquire) {
+                    std::thread::park_timeout(std::time::Duration::from_millis(100));
+                    if !stop.load(Ordering::Acquire) {
+                        report(&mut last);
+                    }
+                }
+                report(&mut last);
+            });
+            let r = f();
+            stop.store(true, Ordering::Release);
+            watcher.thread().unpark();
+            r
+        })
+    })
+}
+
 fn to_params(params: Option<&Bound<'_, PyDict>>) -> PyResult<Params> {
     let mut out = Params::new();
     if let Some(dict) = params {
@@ -183,7 +219,7 @@ fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: us
 
 /// A discrepancy by method name: (value, exact, corner or box, closed box?).
 #[pyfunction]
-#[pyo3(signature = (x, method, iterations=None, seed=0, workers=None))]
+#[pyo3(signature = (x, method, iterations=None, seed=0, workers=None, progress=None))]
 fn discrepancy(
     py: Python<'_>,
     x: numpy::PyReadonlyArray2<'_, f64>,
@@ -191,14 +227,14 @@ fn discrepancy(
     iterations: Option<usize>,
     seed: u64,
     workers: Option<usize>,
+    progress: Option<PyObject>,
 ) -> PyResult<(f64, bool, Vec<f64>, Option<bool>)> {
     ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     let d = a.ncols();
     let flat: Vec<f64> = a.iter().copied().collect();
     let method = method.to_string();
-    let r = py
-        .allow_threads(move || with_workers(workers, || ldsample::metrics::evaluate(&flat, d, &method, iterations, seed)))
+    let r = watched(py, progress.as_ref(), move || with_workers(workers, || ldsample::metrics::evaluate(&flat, d, &method, iterations, seed)))
         .map_err(to_py)?
         .map_err(to_py)?;
     Ok((r.value, r.exact, r.corner, r.closed))
@@ -234,15 +270,15 @@ fn pixel_discrepancy<'py>(
 
 /// K x K periodogram of (n, 2) points.
 #[pyfunction]
-#[pyo3(signature = (x, size, workers=None))]
-fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: usize, workers: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+#[pyo3(signature = (x, size, workers=None, progress=None))]
+fn periodogram<'py>(py: Python<'py>, x: numpy::PyReadonlyArray2<'_, f64>, size: usize, workers: Option<usize>, progress: Option<PyObject>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     if a.ncols() != 2 {
         return Err(PyValueError::new_err(format!("periodogram needs (n, 2) points; got d = {}", a.ncols())));
     }
     let flat: Vec<f64> = a.iter().copied().collect();
-    let p = py.allow_threads(move || with_workers(workers, || ldsample::metrics::spectrum::periodogram(&flat, size))).map_err(to_py)?.map_err(to_py)?;
+    let p = watched(py, progress.as_ref(), move || with_workers(workers, || ldsample::metrics::spectrum::periodogram(&flat, size))).map_err(to_py)?.map_err(to_py)?;
     Ok(p.into_pyarray(py).reshape([size, size])?)
 }
 
@@ -285,7 +321,7 @@ fn cap_discrepancy(py: Python<'_>, x: numpy::PyReadonlyArray2<'_, f64>, workers:
 
 /// Renders a scene: (image (height, width), render_seconds, sampling_seconds, samples, threads).
 #[pyfunction]
-#[pyo3(signature = (scene, sampler, spp, width, height, strategy="same", scramble="none", seed=0, params=None, workers=None, time_sampling=true, tables=16, table_xor=false))]
+#[pyo3(signature = (scene, sampler, spp, width, height, strategy="same", scramble="none", seed=0, params=None, workers=None, time_sampling=true, tables=16, table_xor=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn render<'py>(
     py: Python<'py>,
@@ -302,6 +338,7 @@ fn render<'py>(
     time_sampling: bool,
     tables: usize,
     table_xor: bool,
+    progress: Option<PyObject>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, u64, usize)> {
     ldsample::runtime::check_pool().map_err(to_py)?;
     use ldsample::pixel::{SamplerSpec, Strategy};
@@ -309,8 +346,7 @@ fn render<'py>(
     let st = Strategy::parse(strategy).map_err(to_py)?;
     let sc = ldsample::render::scene::scene(scene, width, height).map_err(to_py)?;
     let spec = SamplerSpec { name: sampler.to_string(), scramble: scramble.to_string(), seed, spp, dims: 2 + sc.extra_dims(), strategy: st, params: p, tables, table_xor };
-    let (img, stats) = py
-        .allow_threads(move || with_workers(workers, || ldsample::render::render(sc.as_ref(), &spec, width, height, time_sampling)))
+    let (img, stats) = watched(py, progress.as_ref(), move || with_workers(workers, || ldsample::render::render(sc.as_ref(), &spec, width, height, time_sampling)))
         .map_err(to_py)?
         .map_err(to_py)?;
     Ok((img.into_pyarray(py).reshape([height, width])?, stats.render_seconds, stats.sampling_seconds, stats.samples, stats.threads))

@@ -61,6 +61,7 @@ pub mod runtime {
     pub use crate::util::alloc::zeroed;
     pub use crate::util::limits::{check_output, max_output_bytes};
     pub use crate::util::parallel::{check_pool, with_workers, MAX_WORKERS};
+    pub use crate::util::progress::snapshot as progress;
 
     /// Keeps panics quiet: they are caught and reported as errors, so the default hook's
     /// `thread ... panicked at` lines would only confuse a user (LDSAMPLE_DEBUG=1 shows them).

@@ -20,10 +20,12 @@ pub fn periodogram(xy: &[f64], k: usize) -> Result<Vec<f64>> {
     let mut fi = vec![0.0f64; rows * cols];
     const BLOCK: usize = 512;
     let tau = std::f64::consts::TAU;
+    crate::util::progress::expect(n.div_ceil(BLOCK) as u64);
     for start in (0..n).step_by(BLOCK) {
         if crate::util::cancel::requested() {
             break; // interrupted: the caller discards the result
         }
+        crate::util::progress::advance(1);
         let end = (start + BLOCK).min(n);
         let m = end - start;
         // a[j][r] for k1 = r - K/2, b[j][c] for k2 = c

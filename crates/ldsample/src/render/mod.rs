@@ -61,6 +61,7 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
     let sampler = PixelSampler::with_pixels(spec.clone(), w, w * h)?;
     let (spp, d) = (spec.spp, spec.dims);
     let t0 = std::time::Instant::now();
+    crate::util::progress::expect(h as u64 * if time_sampling { 2 } else { 1 }); // rows (twice when timing)
     let rows: Vec<Result<Vec<f64>>> = (0..h)
         .into_par_iter()
         .map(|y| {
@@ -75,12 +76,14 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
                 for (x, px) in row.iter_mut().enumerate() {
                     *px = scene.sum_pixel(x as f64, y as f64, &all[x * spp * d..(x + 1) * spp * d], d) / spp as f64;
                 }
+                crate::util::progress::advance(1);
                 return Ok(row);
             }
             for (x, px) in row.iter_mut().enumerate() {
                 sampler.samples(x, y, &mut buf)?;
                 *px = scene.sum_pixel(x as f64, y as f64, &buf, d) / spp as f64;
             }
+            crate::util::progress::advance(1);
             Ok(row)
         })
         .collect();
@@ -104,6 +107,7 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
                     if sampler.stream_row(y, &mut all).is_ok() {
                         acc += all[0];
                     }
+                    crate::util::progress::advance(1);
                     return acc;
                 }
                 for x in 0..w {
@@ -111,6 +115,7 @@ pub fn render(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize, time_sa
                         acc += buf[0];
                     }
                 }
+                crate::util::progress::advance(1);
                 acc
             })
             .sum();
@@ -133,7 +138,9 @@ fn render_global(scene: &dyn Scene, spec: &SamplerSpec, w: usize, h: usize) -> R
     const CHUNK: u64 = 1 << 18;
     let mut buf = vec![0.0f64; CHUNK as usize * d];
     let mut start = 0u64;
+    crate::util::progress::expect(total.div_ceil(CHUNK));
     while start < total && !crate::util::cancel::requested() {
+        crate::util::progress::advance(1);
         let n = CHUNK.min(total - start) as usize;
         let b = &mut buf[..n * d];
         g.fill(start, Output::F64(b))?;

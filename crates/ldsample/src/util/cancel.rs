@@ -60,6 +60,7 @@ mod handler {
 pub(crate) fn interruptible<R>(f: impl FnOnce() -> R) -> (R, bool) {
     if DEPTH.fetch_add(1, Ordering::SeqCst) == 0 {
         REQUESTED.store(false, Ordering::SeqCst);
+        crate::util::progress::reset();
         handler::install();
     }
     let r = f();

@@ -9,6 +9,7 @@ pub(crate) mod hash;
 pub(crate) mod limits;
 pub(crate) mod parallel;
 pub(crate) mod pcg;
+pub(crate) mod progress;
 pub(crate) mod simd;
 pub(crate) mod vec3;
 pub(crate) mod word;

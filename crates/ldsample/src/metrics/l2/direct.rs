@@ -152,16 +152,21 @@ pub fn pair_sum(x: &[f64], d: usize, kind: L2Kind) -> DD {
     let c = Columns::new(x, d);
     let fma = crate::util::simd::cpu().fma;
     let k = kind.lane_form();
+    crate::util::progress::expect((n as u64) * (n as u64).saturating_sub(1) / 2); // pairs
     let rows: Vec<DD> = (0..n)
         .into_par_iter()
         .with_min_len(16)
-        .map(|i| match k {
-            _ if crate::util::cancel::requested() => DD::ZERO, // interrupted: discarded
-            0 => row::<0>(&c, i, fma),
-            1 => row::<1>(&c, i, fma),
-            2 => row::<2>(&c, i, fma),
-            3 => row::<3>(&c, i, fma),
-            _ => row::<4>(&c, i, fma),
+        .map(|i| {
+            let v = match k {
+                _ if crate::util::cancel::requested() => DD::ZERO, // interrupted: discarded
+                0 => row::<0>(&c, i, fma),
+                1 => row::<1>(&c, i, fma),
+                2 => row::<2>(&c, i, fma),
+                3 => row::<3>(&c, i, fma),
+                _ => row::<4>(&c, i, fma),
+            };
+            crate::util::progress::advance(i as u64); // row i holds the pairs j < i
+            v
         })
         .collect();
     let diag = (0..n).fold(DD::ZERO, |s, i| {

@@ -87,6 +87,9 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
         }
         let rows = if closed { le } else { lt };
         let (v, mut c) = weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false);
+        if parallel {
+            crate::util::progress::advance(1); // the outermost sweep reports its stops
+        }
         c.push(z);
         (v, c)
     };
@@ -102,6 +105,9 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     // points added over N one way and by w times the z step the other way), so only stops
     // whose bound beats the best value found need their own sweep.
     let l = stops.len();
+    if parallel {
+        crate::util::progress::expect(l as u64); // each stop: swept exactly or pruned
+    }
     let r = ((l as f64).sqrt() as usize / 4).max(1);
     let sample: Vec<usize> = (0..l).step_by(r).chain(std::iter::once(l - 1)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     let mut value: Vec<Option<(f64, Vec<f64>)>> = vec![None; l];
@@ -128,6 +134,7 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     // neighbours after each batch: evaluations cluster where the maximum can still be.
     let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
     let mut ub = vec![f64::INFINITY; l];
+    let (mut swept, mut pruned) = (sample.len(), 0usize);
     while !crate::util::cancel::requested() {
         let mut prev: Option<usize> = None;
         for i in 0..l {
@@ -148,10 +155,17 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
             }
         }
         let mut cands: Vec<(f64, usize)> = (0..l).filter(|&i| value[i].is_none() && ub[i] > best.0).map(|i| (ub[i], i)).collect();
+        if parallel {
+            // bounds only tighten and the best only grows, so the pruned count never falls
+            let now = l - swept - cands.len();
+            crate::util::progress::advance(now.saturating_sub(pruned) as u64);
+            pruned = pruned.max(now);
+        }
         if cands.is_empty() {
             break;
         }
         let take = batch.min(cands.len());
+        swept += take;
         cands.select_nth_unstable_by(take - 1, |p, q| q.0.total_cmp(&p.0).then(p.1.cmp(&q.1)));
         let idx: Vec<usize> = cands[..take].iter().map(|c| c.1).collect();
         for (&i, v) in idx.iter().zip(run(&idx)) {
