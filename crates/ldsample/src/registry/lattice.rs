@@ -157,7 +157,7 @@ fn lattice_vector(rd: &ParamReader<'_>, n: u64, d: usize) -> Result<Vec<u64>> {
     // in 2D the default is the exhaustive search by `criterion`; in d > 2 Korobov while its
     // O(N^2 d) cost is small, else CBC
     let method = rd.string("method")?.unwrap_or_else(|| {
-        if d <= 2 || (n as u128) * (n as u128) * (d as u128) <= 400_000_000 {
+        if d <= 2 || (n as f64) * (n as f64) * (d as f64) <= 4e8 {
             "korobov".into()
         } else {
             "cbc".into()

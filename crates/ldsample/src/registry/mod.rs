@@ -51,7 +51,10 @@ impl Request<'_> {
     /// N for a point set (an error when it was not given).
     pub fn need_size(&self) -> Result<u64> {
         let n = self.size.ok_or_else(|| Error::invalid(format!("{} is a point set: its size N must be given", self.name)))?;
-        self.rd.size(n)
+        match self.rd.size(n)? {
+            0 => Err(Error::invalid(format!("{}: the set size N must be >= 1; got 0", self.name))),
+            n => Ok(n),
+        }
     }
 }
 

@@ -254,7 +254,7 @@ pub fn search_korobov(n: u64, d: usize, keep: usize) -> Result<Vec<Scored>> {
     if n < 2 || d == 0 {
         return Err(Error::invalid(format!("korobov search: need N >= 2 and d >= 1; got N={n}, d={d}")));
     }
-    let work = n as u128 * n as u128 * d as u128;
+    let work = (n as u128 * n as u128).saturating_mul(d as u128);
     if work > MAX_SEARCH_WORK {
         return Err(Error::too_large(format!("korobov search: N^2 d = {work} is above {MAX_SEARCH_WORK}; use method cbc (fast for prime N)")));
     }
@@ -298,7 +298,7 @@ pub fn search_cbc(n: u64, d: usize) -> Result<Scored> {
         return Err(Error::invalid(format!("cbc: need N >= 2 and d >= 1; got N={n}, d={d}")));
     }
     let prime = factor::is_prime_u64(n);
-    if !prime && n as u128 * n as u128 * d as u128 > MAX_SEARCH_WORK {
+    if !prime && (n as u128 * n as u128).saturating_mul(d as u128) > MAX_SEARCH_WORK {
         return Err(Error::too_large(format!("cbc: composite N = {n} needs the direct O(N^2 d) scan, above the budget; use a prime N for the fast construction")));
     }
     if n > 1 << 26 {

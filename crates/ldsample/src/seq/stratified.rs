@@ -47,7 +47,7 @@ impl Jittered {
             return Err(Error::invalid("jittered: d must be >= 1"));
         }
         let root = (n as f64).powf(1.0 / d as f64).round() as u64;
-        for k in [root.saturating_sub(1), root, root + 1] {
+        for k in [root.saturating_sub(1), root, root.saturating_add(1)] {
             if (k as u128).checked_pow(d as u32) == Some(n as u128) {
                 return Ok(Jittered { d, k, seed });
             }
@@ -57,8 +57,8 @@ impl Jittered {
         Err(Error::invalid(format!(
             "jittered needs N = k^d points (one per cell of a k^{d} grid); N={n} is not of the form k^{d}; nearest valid sizes: {} ({lo}^{d}) and {} ({}^{d})",
             sizes(lo),
-            sizes(lo + 1),
-            lo + 1
+            sizes(lo.saturating_add(1)),
+            lo.saturating_add(1)
         )))
     }
 

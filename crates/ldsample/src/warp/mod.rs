@@ -66,12 +66,52 @@ fn info(name: &str) -> Result<&'static WarpInfo> {
         .ok_or_else(|| Error::unknown(format!("unknown warp '{name}'; allowed: {}", WARPS.iter().map(|w| w.name).collect::<Vec<_>>().join(", "))))
 }
 
+/// The one check of a warp's parameters (shared by `apply`, `pdf` and `measure`): their count,
+/// finite values, vectors whose squared length is finite, a non-degenerate planar triangle,
+/// no zero vertex direction, and cos_max in [-1, 1) for the cone.
+fn check_params(name: &str, params: &[f64]) -> Result<&'static WarpInfo> {
+    let want = info(name)?;
+    let ok = if want.params == usize::MAX { params.len() % 3 == 0 && params.len() >= 9 } else { params.len() == want.params };
+    if !ok {
+        let allowed = if want.params == usize::MAX { "3 k >= 9 (k vertex directions)".to_string() } else { want.params.to_string() };
+        return Err(Error::invalid(format!("warp {name} takes {allowed} parameter values; got {}", params.len())));
+    }
+    if let Some(v) = params.iter().find(|v| !v.is_finite()) {
+        return Err(Error::invalid(format!("warp {name}: parameters must be finite; got {v}")));
+    }
+    if name == "cone" && !(-1.0..1.0).contains(&params[0]) {
+        return Err(Error::invalid(format!("cone: cos_max must be in [-1, 1); got {}", params[0])));
+    }
+    if name != "cone" {
+        // vertices and edges: their squared lengths must stay finite for any warp arithmetic
+        if let Some(k) = params.chunks_exact(3).position(|v| !dot([v[0], v[1], v[2]], [v[0], v[1], v[2]]).is_finite()) {
+            return Err(Error::invalid(format!("warp {name}: vector {k} is too large (its squared length overflows a double)")));
+        }
+    }
+    if name == "triangle" {
+        let (a, b, c) = (v3(params, 0), v3(params, 1), v3(params, 2));
+        let area = triangle::triangle_area(a, b, c);
+        if !(area.is_finite() && area > 0.0) {
+            return Err(Error::invalid(format!("warp triangle: the vertices span area {area}; a uniform density needs a non-degenerate triangle of finite area")));
+        }
+    }
+    if matches!(name, "spherical-triangle" | "spherical-polygon") {
+        if let Some(k) = params.chunks_exact(3).position(|v| v.iter().all(|&c| c == 0.0)) {
+            return Err(Error::invalid(format!("warp {name}: vertex {k} is the zero vector; vertices are directions from the shading point")));
+        }
+    }
+    Ok(want)
+}
+
 /// The density of warp `name` at every row of `p` (its output space): per unit area for the
 /// disk and the triangle, per unit solid angle for the others; 0 off the domain.
 pub fn pdf(name: &str, p: &[f64], params: &[f64]) -> Result<Vec<f64>> {
-    let w = info(name)?;
+    let w = check_params(name, params)?;
     if p.len() % w.out_dim != 0 {
         return Err(Error::invalid(format!("warp {name}: points must have shape (n, {})", w.out_dim)));
+    }
+    if let Some(v) = p.iter().find(|v| !v.is_finite()) {
+        return Err(Error::invalid(format!("warp {name}: the density's points must be finite; got {v}")));
     }
     let rows = p.chunks_exact(w.out_dim);
     let row3 = |r: &[f64]| [r[0], r[1], r[2]];
@@ -80,10 +120,7 @@ pub fn pdf(name: &str, p: &[f64], params: &[f64]) -> Result<Vec<f64>> {
         "uniform-sphere" => rows.map(|r| uniform_sphere_pdf(row3(r))).collect(),
         "uniform-hemisphere" => rows.map(|r| uniform_hemisphere_pdf(row3(r))).collect(),
         "cosine-hemisphere" => rows.map(|r| cosine_hemisphere_pdf(row3(r))).collect(),
-        "cone" => {
-            let c = *params.first().ok_or_else(|| Error::invalid("cone takes 1 parameter value (cos_max)"))?;
-            rows.map(|r| cone_pdf(row3(r), c)).collect()
-        }
+        "cone" => rows.map(|r| cone_pdf(row3(r), params[0])).collect(),
         _ => {
             let m = measure(name, params)?;
             vec![if m > 0.0 { 1.0 / m } else { 0.0 }; p.len() / w.out_dim]
@@ -99,13 +136,7 @@ fn v3(p: &[f64], k: usize) -> V3 {
 /// (n, 3) (the disk to (n, 2)); inverse maps back. `params` as in `WARPS` (vertices row by row).
 pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Vec<f64>, usize)> {
     use rayon::prelude::*;
-    let want = info(name)?;
-    if want.params != usize::MAX && params.len() != want.params {
-        return Err(Error::invalid(format!("warp {name} takes {} parameter values; got {}", want.params, params.len())));
-    }
-    if let Some(v) = params.iter().find(|v| !v.is_finite()) {
-        return Err(Error::invalid(format!("warp {name}: parameters must be finite; got {v}")));
-    }
+    check_params(name, params)?;
     let out_dim = if name == "concentric-disk" || inverse { 2 } else { 3 };
     let in_dim = if inverse { if name == "concentric-disk" { 2 } else { 3 } } else { 2 };
     if x.len() % in_dim != 0 {
@@ -125,11 +156,6 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
             return Err(Error::invalid(format!("warp {name}: the inverse takes unit directions; row {i} has length {len}")));
         }
     }
-    if matches!(name, "spherical-triangle" | "spherical-polygon") {
-        if let Some(k) = params.chunks_exact(3).position(|v| v.iter().all(|&c| c == 0.0)) {
-            return Err(Error::invalid(format!("warp {name}: vertex {k} is the zero vector; vertices are directions from the shading point")));
-        }
-    }
     enum W {
         Fixed,
         Cone(f64),
@@ -139,19 +165,11 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
         Poly(SphericalPolygon),
     }
     let w = match name {
-        "cone" => {
-            if !(-1.0..1.0).contains(&params[0]) {
-                return Err(Error::invalid(format!("cone: cos_max must be in [-1, 1); got {}", params[0])));
-            }
-            W::Cone(params[0])
-        }
+        "cone" => W::Cone(params[0]),
         "triangle" => W::Tri(v3(params, 0), v3(params, 1), v3(params, 2)),
         "spherical-triangle" => W::Sph(SphericalTriangle::new(v3(params, 0), v3(params, 1), v3(params, 2))),
         "spherical-rectangle" => W::Rect(SphericalRectangle::new(v3(params, 0), v3(params, 1), v3(params, 2), v3(params, 3))?),
         "spherical-polygon" => {
-            if params.len() % 3 != 0 || params.len() < 9 {
-                return Err(Error::invalid("spherical-polygon takes 3 k >= 9 values (k vertex directions)"));
-            }
             if inverse {
                 return Err(Error::invalid("spherical-polygon has no inverse here (use its fan triangles)"));
             }
@@ -199,16 +217,12 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
 /// Solid angle (or area) of the warp's domain, for its density: pdf = 1 / measure (except the
 /// cosine hemisphere, whose pdf is cos(theta)/pi).
 pub fn measure(name: &str, params: &[f64]) -> Result<f64> {
-    let w = info(name)?;
-    let ok = if w.params == usize::MAX { params.len() % 3 == 0 && params.len() >= 9 } else { params.len() == w.params };
-    if !ok {
-        return Err(Error::invalid(format!("warp {name}: wrong number of parameter values ({})", params.len())));
-    }
+    check_params(name, params)?;
     Ok(match name {
         "concentric-disk" => PI,
         "uniform-sphere" => 4.0 * PI,
         "uniform-hemisphere" | "cosine-hemisphere" => 2.0 * PI,
-        "cone" => 2.0 * PI * (1.0 - params.first().copied().unwrap_or(0.0)),
+        "cone" => 2.0 * PI * (1.0 - params[0]),
         "triangle" => triangle_area(v3(params, 0), v3(params, 1), v3(params, 2)),
         "spherical-triangle" => SphericalTriangle::new(v3(params, 0), v3(params, 1), v3(params, 2)).area,
         "spherical-rectangle" => SphericalRectangle::new(v3(params, 0), v3(params, 1), v3(params, 2), v3(params, 3))?.area,
