@@ -120,3 +120,40 @@ def test_the_reference_cache_reader_never_raises(tmp_path, reference_bytes, edit
     f.write_bytes(_mutate(raw, edits))
     got = rendering._read_reference(f, key, good.shape)
     assert got is None or np.array_equal(got[0], good)
+
+
+def _joe_kuo_head(rows: int) -> bytes:
+    from pathlib import Path
+
+    table = Path(__file__).resolve().parent.parent / "crates/ldsample/data/joe-kuo/new-joe-kuo-6.21201"
+    return b"".join(table.read_bytes().splitlines(keepends=True)[: rows + 1])
+
+
+def test_a_direction_table_file_gives_the_same_sobol_points(tmp_path):
+    """`directions=` reads a table in Joe & Kuo's format; the shipped table's head gives the
+    shipped sequence, and a shorter table bounds d."""
+    f = tmp_path / "jk.txt"
+    f.write_bytes(_joe_kuo_head(20))
+    assert np.array_equal(ldsample.points("sobol", 64, 21, directions=str(f)), ldsample.points("sobol", 64, 21))
+    assert np.array_equal(ldsample.points("sobol", 64, 5, scramble="owen", seed=3, directions=str(f)),
+                          ldsample.points("sobol", 64, 5, scramble="owen", seed=3))
+    with pytest.raises(ValueError, match="allowed 1..=21"):
+        ldsample.points("sobol", 4, 22, directions=str(f))
+    with pytest.raises(ValueError, match="No such file"):
+        ldsample.points("sobol", 4, 2, directions=str(tmp_path / "missing"))
+
+
+@FUZZ
+@given(edits=EDITS)
+def test_direction_table_files_survive_mutation(tmp_path, edits):
+    f = tmp_path / "jk.txt"
+    f.write_bytes(_mutate(_joe_kuo_head(12), edits))
+    try:
+        x = ldsample.points("sobol", 32, 4, directions=str(f))
+    except ValueError as exc:
+        assert "direction table" in str(exc) or "out of range" in str(exc), exc
+        return
+    # a table that parses is a valid Sobol construction: a (0, m, 1)-net in each coordinate
+    assert np.all((x >= 0) & (x < 1))
+    for j in range(4):
+        assert sorted(np.floor(x[:, j] * 32).astype(int)) == list(range(32))

@@ -1,6 +1,7 @@
 //! Catalogue entries of the base-2 digital constructions: the Sobol sequence and the
 //! full-period GFSR sets, each composed with a digital randomizer.
 
+use crate::arith::directions::PolyRow;
 use crate::error::{Error, Result};
 use crate::randomize::{Base2Kind, DigitalShift, Lms, NestedShuffle, NoRandomizer, Owen};
 use crate::registry::params::{param, GeneratorInfo, ParamReader};
@@ -36,7 +37,11 @@ pub(crate) fn sobol() -> Vec<Entry> {
             kind: "sequence",
             doc: "Sobol sequence, Joe-Kuo new-joe-kuo-6.21201 direction numbers, Gray-code order (equals SciPy unscrambled)",
             randomizations: &Base2Kind::NAMES,
-            params: vec![param("bits", "32", "word size, 32 or 64"), param("shuffle", "false", "Burley's nested index shuffle (seeded)")],
+            params: vec![
+                param("bits", "32", "word size, 32 or 64"),
+                param("shuffle", "false", "Burley's nested index shuffle (seeded)"),
+                param("directions", "new-joe-kuo-6.21201", "a direction-number file in Joe & Kuo's format (d s a m_1..m_s rows), checked row by row"),
+            ],
             integer: Some("uint32 (bits=32) or uint64 (bits=64)"),
             max_dim: crate::arith::directions::MAX_DIM,
         },
@@ -49,12 +54,16 @@ fn build_sobol(r: &Request) -> Result<Built> {
     let shuffle = r.rd.boolean("shuffle")?.unwrap_or(false);
     let kind = Base2Kind::parse(r.scramble)?;
     let s = r.seed_or_entropy();
-    fn make<W: crate::util::word::Word + OutWord>(d: usize, kind: Base2Kind, s: u64, shuffle: bool) -> Result<Built>
+    let table = r.rd.string("directions")?.map(|path| crate::arith::directions::read_table(&path)).transpose()?;
+    fn make<W: crate::util::word::Word + OutWord>(d: usize, kind: Base2Kind, s: u64, shuffle: bool, table: Option<&[PolyRow]>) -> Result<Built>
     where
         f64: crate::util::word::FromWord<W>,
         f32: crate::util::word::FromWord<W>,
     {
-        let mut seq = Sobol::<W>::new(d)?;
+        let mut seq = match table {
+            Some(rows) => Sobol::<W>::from_table(rows, d)?,
+            None => Sobol::<W>::new(d)?,
+        };
         if shuffle {
             seq = seq.with_shuffle(NestedShuffle::new(s));
         }
@@ -62,8 +71,8 @@ fn build_sobol(r: &Request) -> Result<Built> {
         Ok((compose(seq, |q| q.with_lms(&Lms::new(s)), kind, s), cap))
     }
     match r.rd.int("bits")?.unwrap_or(32) {
-        32 => make::<u32>(r.d, kind, s, shuffle),
-        64 => make::<u64>(r.d, kind, s, shuffle),
+        32 => make::<u32>(r.d, kind, s, shuffle, table.as_deref()),
+        64 => make::<u64>(r.d, kind, s, shuffle, table.as_deref()),
         b => Err(Error::invalid(format!("sobol: bits must be 32 or 64; got {b}"))),
     }
 }

@@ -5,7 +5,7 @@
 //! Sequential runs step by one XOR per dimension; any index can be reached directly, so a
 //! chunk of points can start anywhere (fast_forward, parallel chunks, random access).
 
-use crate::arith::directions::direction_matrix;
+use crate::arith::directions::{direction_matrix, direction_matrix_from, PolyRow};
 use crate::error::{Error, Result};
 use crate::randomize::{self, DigitalRandomizer, Lms, NestedShuffle};
 use crate::seq::DigitalSequence;
@@ -33,6 +33,12 @@ impl<W: Word> Sobol<W> {
     /// The first `d` dimensions of the Joe-Kuo Sobol sequence.
     pub fn new(d: usize) -> Result<Self> {
         Ok(Sobol { d, v: direction_matrix::<W>(d)?, shuffle: None, lms: false })
+    }
+
+    /// The first `d` dimensions of the Sobol sequence of another direction table (for example
+    /// Joe & Kuo's older `new-joe-kuo-5.21201`, read by `arith::directions::read_table`).
+    pub fn from_table(rows: &[PolyRow], d: usize) -> Result<Self> {
+        Ok(Sobol { d, v: direction_matrix_from::<W>(rows, d)?, shuffle: None, lms: false })
     }
 
     /// The sequence with LMS-scrambled generator matrices (add `lms.shift()` as randomizer).
