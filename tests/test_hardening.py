@@ -358,3 +358,65 @@ def test_one_rule_for_defaults_and_1d_arrays(tmp_path):
     with pytest.raises(ValueError, match=r"x\[:, None\] for 5 points in 1D"):
         ldsample.discrepancy(np.linspace(0.1, 0.9, 5))
     assert ldsample.discrepancy(np.linspace(0.1, 0.9, 5)[:, None]) == pytest.approx(0.1)
+
+
+def test_every_cli_option_says_what_it_does():
+    import argparse
+
+    from ldsample import cli
+
+    sub = cli.build_parser()._subparsers._group_actions[0].choices
+    missing = [f"{name} {a.option_strings or a.dest}" for name, sp in sub.items() for a in sp._actions
+               if not a.help and not isinstance(a, argparse._HelpAction)]
+    assert not missing, missing
+
+
+# one valid, fast invocation per subcommand; each option's value is replaced by each bad value
+VALID = {
+    "points": ["points", "sobol", "-n", "4", "-d", "2", "--scramble", "owen", "--seed", "1", "--start", "0"],
+    "plot": ["plot", "sobol", "-n", "16", "-o", "{tmp}/p.png"],
+    "search": ["search", "lattice", "-n", "64", "--keep", "2"],
+    "discrepancy": ["discrepancy", "{pts}", "--method", "star"],
+    "spectrum": ["spectrum", "--generator", "sobol", "-n", "64", "--size", "16", "-o", "{tmp}/s.png"],
+    "render": ["render", "zoneplate", "--sampler", "sobol", "--spp", "1", "--size", "8", "--seed", "0", "-o", "{tmp}/r.png"],
+    "reproduce": ["reproduce", "--tiny", "--only", "figures", "--out", "{tmp}/rep", "--jobs", "1"],
+}
+BAD = ["-1", "abc", "", "nan", "inf", "1e400", "2.5", "18446744073709551616", "0x10", "-", "\x00", "9" * 40]
+
+
+def _cli_matrix():
+    cases = []
+    for cmd, args in VALID.items():
+        for i, tok in enumerate(args):
+            if i == 0 or not args[i - 1].startswith("-") or tok.startswith("{"):
+                continue  # only option values
+            for bad in BAD:
+                cases.append((cmd, args[:i] + [bad] + args[i + 1:]))
+        cases.append((cmd, args + ["--no-such-option"]))
+    return cases
+
+
+def test_cli_matrix_of_bad_values_never_tracebacks(tmp_path, capsys):
+    """Every subcommand x every option x hostile values (about 300 invocations, run in
+    process): exit 0 for the few that are valid, else exit 2 with exactly one stderr line
+    starting 'ldsample: error', and never a traceback or a panic."""
+    from ldsample import cli
+
+    pts = tmp_path / "p.txt"
+    pts.write_text("0.1 0.2\n0.6 0.7\n")
+    outcomes = {0: 0, 2: 0}
+    for cmd, args in _cli_matrix():
+        argv = [a.replace("{pts}", str(pts)).replace("{tmp}", str(tmp_path)) for a in args]
+        try:
+            code = cli.main(argv)
+        except SystemExit as exc:  # argparse's own errors
+            code = exc.code
+        out = capsys.readouterr()
+        lines = [ln for ln in out.err.splitlines() if ln.strip() and not ln.startswith("warning")]
+        assert code in (0, 2), (argv, code, out.err)
+        outcomes[code] += 1
+        if code == 2:
+            assert len(lines) == 1 and lines[0].startswith("ldsample: error"), (argv, out.err)
+        assert "Traceback" not in out.err and "panicked" not in out.err, (argv, out.err)
+    print(outcomes)
+    assert outcomes[2] > 200, outcomes

@@ -332,7 +332,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("points", help="print or save a generator's points",
                        epilog="examples:\n  " + 'ldsample points sobol -n 16 -d 2 --scramble owen --seed 1\n  ldsample points halton -n 1000 -d 5 -o pts.npy\n  ldsample points lattice -n 1024 --param criterion=star -o lat.csv', formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("name")
+    s.add_argument("name", help="generator name (see 'ldsample list')")
     s.add_argument("-n", type=_nonneg_int, required=True, help="number of points")
     s.add_argument("-d", type=_pos_int, default=2, help="dimensions (default 2)")
     s.add_argument("--scramble", default="none", help="randomization (see 'ldsample list')")
@@ -347,11 +347,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("plot", help="scatter plots like the paper's Figs. 1-5 ('plot sphere NAME...': Figs. 7-12)",
                        epilog="examples:\n  " + 'ldsample plot sobol jittered hammersley -n 16 64 -o figs.png', formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("names", nargs="+")
+    s.add_argument("names", nargs="+", help="generator names, or 'sphere' then names (Figs. 7-12)")
     s.add_argument("-n", type=_pos_int, nargs="+", default=[16, 64], help="point counts, one row of panels each (default 16 64)")
-    s.add_argument("--scramble", default="none")
+    s.add_argument("--scramble", default="none", help="randomization (default none; see 'ldsample list')")
     s.add_argument("--seed", type=_nonneg_int, default=1, help="seed of the randomizations (default 1)")
-    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="generator parameter (repeatable)")
     s.add_argument("--no-grid", action="store_true", help="omit the strata grid")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_plot)
@@ -362,7 +362,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("search", help="search lattice generators or GFSR-set parameters",
                        epilog="examples:\n  " + 'ldsample search lattice -n 256 --criterion star\n  ldsample search lattice -n 4099 -d 8 --method cbc\n  ldsample search gfsr -n 256', formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("what", choices=["lattice", "gfsr"])
+    s.add_argument("what", choices=["lattice", "gfsr"], help="lattice: good lattice points; gfsr: full-period GFSR sets")
     s.add_argument("-n", type=_pos_int, required=True, help="number of points N")
     s.add_argument("-d", type=_pos_int, default=2, help="lattice: dimensions (default 2)")
     s.add_argument("--criterion", default=None, help="lattice: zaremba, p2 (default), distance, star; gfsr: star")
@@ -375,9 +375,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'",
                        epilog="examples:\n  " + 'ldsample discrepancy pts.npy --method star --detail\n  ldsample points sobol -n 64 | ldsample discrepancy - --method centered', formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("file")
-    s.add_argument("--method", default="star",
-                   choices=list(METHODS))
+    s.add_argument("file", help="points: txt, csv, npy, or '-' for stdin")
+    s.add_argument("--method", default="star", choices=list(METHODS),
+                   help="star (exact), star-bound (certified lower bound), extreme, or an L2 kind (default star)")
     g2 = s.add_mutually_exclusive_group()
     g2.add_argument("--normalized", action="store_true", help="D in [0, 1] (default)")
     g2.add_argument("--count", action="store_true", help="the count form N * D (star-type methods)")
@@ -393,25 +393,25 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--generator", default=None, help="draw the points from a generator instead")
     s.add_argument("-n", type=_pos_int, default=None, help="--generator: points per realization")
     s.add_argument("--realizations", type=_pos_int, default=1, help="--generator: periodograms averaged (seeds seed..)")
-    s.add_argument("--scramble", default="none")
+    s.add_argument("--scramble", default="none", help="with --generator: randomization (default none)")
     s.add_argument("--seed", type=_nonneg_int, default=1, help="--generator: seed of the first realization (default 1)")
-    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="with --generator: generator parameter (repeatable)")
     s.add_argument("--size", type=_pos_int, default=128, help="frequencies per axis (even, default 128)")
     s.add_argument("-o", "--output", required=True, help="PNG file")
     s.set_defaults(func=cmd_spectrum)
 
     s = sub.add_parser("render", help="render the zone plate, the test scene or the soft-shadow light scene, and measure its error",
                        epilog="examples:\n  " + 'ldsample render zoneplate --sampler sobol --scramble owen --strategy scramble --spp 16 -o zp.png\n  ldsample render scene --sampler halton --strategy shift --spp 64 --size 256 -o scene.png', formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("scene", choices=list(SCENES))
+    s.add_argument("scene", choices=list(SCENES), help="zoneplate (exact reference), scene or light (converged references)")
     s.add_argument("--sampler", required=True, help="generator name (see 'ldsample list')")
-    s.add_argument("--scramble", default="none")
+    s.add_argument("--scramble", default="none", help="the sampler's randomization (default none; see 'ldsample list')")
     s.add_argument("--strategy", default="same", choices=list(STRATEGIES), help="how pixels get their samples (default same; see the README)")
     s.add_argument("--tables", type=_pos_int, default=None, help="table strategy: patterns K (default 16)")
     s.add_argument("--table-xor", action="store_true", help="table strategy: per-pixel XOR scramble on top")
     s.add_argument("--spp", type=_pos_int, required=True, help="samples per pixel")
     s.add_argument("--size", type=_pos_int, default=512, help="image width and height in pixels (default 512)")
     s.add_argument("--seed", type=_nonneg_int, default=0, help="seed of the image's randomization (default 0)")
-    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE")
+    s.add_argument("--param", action="append", default=[], metavar="KEY=VALUE", help="sampler parameter (repeatable)")
     s.add_argument("--reference", default="exact", choices=["exact", "jittered-256"],
                    help="exact (zone plate) / converged (scene), or the paper's jittered 256 spp")
     s.add_argument("--reference-spp", type=_pos_int, default=None, help="scene, light: spp of each converged reference render (default 4096)")
