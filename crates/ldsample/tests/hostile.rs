@@ -241,3 +241,23 @@ fn warps_and_spectra_on_hostile_input() {
         }
     }
 }
+
+/// The inputs `cargo fuzz` found (fuzz/), kept as regressions.
+#[test]
+fn cases_found_by_cargo_fuzz() {
+    use ldsample::registry::{Generator, Params, Value};
+    // a radius so small that the 4D grid size overflowed u128 (a panic in debug builds)
+    let mut p = Params::new();
+    p.insert("radius".into(), Value::Float(1e-15));
+    let e = Generator::new("poisson-disk", 4, "none", Some(1), Some(10), &p).err().expect("refused");
+    assert!(e.message().contains("too small"), "{e}");
+    // a concentric-disk inverse far outside the disk gave NaN
+    let e = ldsample::warp::apply("concentric-disk", &[6e-154, 1.7e156], &[], true).unwrap_err();
+    assert!(e.message().contains("unit disk"), "{e}");
+    // a spherical polygon of vanishing solid angle gave an infinite density
+    let tiny = [1.0, 0.0, 1.0, 1.0, 1e-300, 1.0, 1.0, 0.0, 1.0 + 1e-300];
+    assert!(ldsample::warp::pdf("spherical-polygon", &[0.0, 0.0, 1.0], &tiny).map(|p| p[0].is_finite()).unwrap_or(true));
+    // n-rooks tables are priced before they are built
+    let e = Generator::new("n-rooks", 4000, "none", Some(1), Some(u32::MAX as u64), &Params::new()).err().expect("refused");
+    assert!(e.message().contains("memory limit") || e.message().contains("working memory"), "{e}");
+}

@@ -46,10 +46,12 @@ impl Grid {
     fn new(d: usize, r: f64) -> Result<Self> {
         let cell = r / (d as f64).sqrt();
         let side = (1.0 / cell).ceil() as usize;
-        let total = (side as u128).pow(d as u32);
+        let total = (side as u128).checked_pow(d as u32).unwrap_or(u128::MAX);
         if total > (1u128 << 31) {
-            return Err(Error::too_large(format!("poisson-disk: radius {r} is too small for d={d} (grid of {total} cells); use a radius >= {:.3e}", (d as f64).sqrt() / (1u128 << (31 / d)) as f64)));
+            let cells = if total == u128::MAX { "more than 2^128".to_string() } else { total.to_string() };
+            return Err(Error::too_large(format!("poisson-disk: radius {r} is too small for d={d} (grid of {cells} cells); use a radius >= {:.3e}", (d as f64).sqrt() / (1u128 << (31 / d)) as f64)));
         }
+        crate::util::limits::check_table(&format!("poisson-disk with radius {r} in d={d} (a grid of {total} cells)"), total as u64, 4)?;
         Ok(Grid { d, cells_per_side: side, cell, slots: vec![EMPTY; total as usize], reach: (d as f64).sqrt().ceil() as i64 })
     }
 
@@ -106,7 +108,7 @@ fn check_common(n: u64, d: usize, r: f64, max_d: usize, who: &str) -> Result<()>
     if n > u32::MAX as u64 - 1 {
         return Err(Error::too_large(format!("poisson-disk: N={n} is too large")));
     }
-    Ok(())
+    crate::util::limits::check_table(&format!("poisson-disk with N={n} in d={d}"), n.saturating_mul(d as u64), 8)
 }
 
 /// N points by dart throwing with radius r and at most `max_attempts` candidates.

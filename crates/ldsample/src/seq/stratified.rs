@@ -107,6 +107,7 @@ impl NRooks {
         if n > u32::MAX as u64 {
             return Err(Error::too_large(format!("n-rooks: N={n} exceeds the limit of {} points", u32::MAX)));
         }
+        crate::util::limits::check_table(&format!("n-rooks with N={n} in d={d} (one permutation per dimension)"), n.saturating_mul(d as u64), 4)?;
         let perms = (0..d)
             .map(|j| {
                 let mut g = Pcg64::new(seed, STREAM_ROOKS_PERM + j as u64);

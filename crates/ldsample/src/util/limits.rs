@@ -96,6 +96,21 @@ pub fn check_output(n: u64, d: u64, elem_bytes: u64) -> Result<usize> {
     Ok(count as usize)
 }
 
+/// Checks that an internal table of `elems` elements of `elem_bytes` bytes (a permutation, a
+/// point list a construction builds before any output) fits the same memory limit as outputs.
+pub fn check_table(what: &str, elems: u64, elem_bytes: u64) -> Result<()> {
+    let bytes = elems.checked_mul(elem_bytes).filter(|&b| b <= isize::MAX as u64);
+    let limit = max_output_bytes()?;
+    match bytes {
+        Some(b) if b <= limit => Ok(()),
+        _ => Err(Error::too_large(format!(
+            "{what} needs {} of working memory, above the limit of {} (80% of the memory this process may use, or LDSAMPLE_MAX_BYTES); use a smaller set",
+            bytes.map_or("more than 2^63 bytes".into(), human_bytes),
+            human_bytes(limit)
+        ))),
+    }
+}
+
 /// Bytes as a short human string (KiB, MiB, GiB).
 pub fn human_bytes(b: u64) -> String {
     const UNITS: [&str; 5] = ["B", "KiB", "MiB", "GiB", "TiB"];

@@ -123,7 +123,10 @@ pub fn pdf(name: &str, p: &[f64], params: &[f64]) -> Result<Vec<f64>> {
         "cone" => rows.map(|r| cone_pdf(row3(r), params[0])).collect(),
         _ => {
             let m = measure(name, params)?;
-            vec![if m > 0.0 { 1.0 / m } else { 0.0 }; p.len() / w.out_dim]
+            if !(1.0 / m).is_finite() {
+                return Err(Error::invalid(format!("warp {name}: the domain has measure {m:e}, too small for a density; the vertices are (nearly) degenerate")));
+            }
+            vec![1.0 / m; p.len() / w.out_dim]
         }
     })
 }
@@ -148,6 +151,10 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
     if !inverse {
         if let Some(v) = x.iter().find(|v| !(0.0..=1.0).contains(*v)) {
             return Err(Error::invalid(format!("warp {name}: inputs must lie in [0, 1]^2; got {v}")));
+        }
+    } else if name == "concentric-disk" {
+        if let Some((i, r)) = x.chunks_exact(2).enumerate().find(|(_, r)| r[0] * r[0] + r[1] * r[1] > 1.0 + 1e-9) {
+            return Err(Error::invalid(format!("warp {name}: the inverse takes points of the unit disk; row {i} is at radius {}", (r[0] * r[0] + r[1] * r[1]).sqrt())));
         }
     } else if in_dim == 3 && name != "triangle" && name != "spherical-triangle" {
         // the direction warps invert unit vectors: anything else is a caller's mistake
@@ -211,6 +218,10 @@ pub fn apply(name: &str, x: &[f64], params: &[f64], inverse: bool) -> Result<(Ve
             }
         }
     });
+    // the last line of defence: a row the arithmetic could not map is an error, never a NaN
+    if let Some(k) = out.iter().position(|v| !v.is_finite()) {
+        return Err(Error::invalid(format!("warp {name}: row {} has no finite {} (is it on the warp's domain?)", k / out_dim, if inverse { "inverse" } else { "image" })));
+    }
     Ok((out, out_dim))
 }
 
