@@ -170,13 +170,16 @@ def test_a_corrupt_reference_cache_is_recomputed(tmp_path, monkeypatch):
     ["spectrum", "--generator", "random", "-n", "1000000", "--size", "1024", "-o", "{tmp}/s.png"],
     ["render", "zoneplate", "--sampler", "sobol", "--size", "4096", "--spp", "4096", "-o", "{tmp}/r.png"],
     ["discrepancy", "{tmp}/big3d.npy"],
+    ["discrepancy", "{tmp}/big2d.npy"],
     ["points", "poisson-disk", "-n", "100000", "--param", "radius=0.1", "--param", "max_attempts=100000000000"],
-], ids=["search", "spectrum", "render", "discrepancy", "poisson"])
+], ids=["search", "spectrum", "render", "discrepancy", "discrepancy2d", "poisson"])
 def test_ctrl_c_stops_long_rust_calls_within_a_second(args, tmp_path):
     """Ctrl-C was ignored by every long Rust call (the kernel had to be restarted in Jupyter)."""
     import signal
 
     np.save(tmp_path / "big3d.npy", ldsample.points("random", 20000, 3, seed=1))
+    if "{tmp}/big2d.npy" in args:
+        np.save(tmp_path / "big2d.npy", ldsample.points("random", 2**21, 2, seed=1))  # about 30 s
     args = [a.replace("{tmp}", str(tmp_path)) for a in args]
     p = subprocess.Popen([sys.executable, "-m", "ldsample.cli"] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(2.0)
@@ -286,14 +289,15 @@ def _counts(call):
     return out, seen
 
 
-@pytest.mark.parametrize("job", ["star3d", "l2", "render", "spectrum"])
+@pytest.mark.parametrize("job", ["star2d", "star3d", "l2", "render", "spectrum"])
 def test_long_rust_calls_report_progress_and_the_same_result(job):
     """The core's long loops were silent: a 3D exact discrepancy of 20000 points ran 41 s with
     no output. They now count their work off for a bar; the counts rise to the total and the
     result is the one without a bar."""
     rng = np.random.default_rng(3)
-    x3, x2, x5 = rng.random((3000, 3)), rng.random((3000, 2)), rng.random((8000, 5))
+    x3, x2, x5, x2big = rng.random((3000, 3)), rng.random((3000, 2)), rng.random((8000, 5)), rng.random((70000, 2))
     calls = {
+        "star2d": lambda cb: ldsample.discrepancy(x2big, "star", progress=cb),
         "star3d": lambda cb: ldsample.discrepancy(x3, "star", progress=cb),
         "l2": lambda cb: ldsample.discrepancy(x5, "centered", progress=cb),
         "render": lambda cb: ldsample.render("zoneplate", "sobol", 256, size=512, progress=cb)[0],

@@ -168,8 +168,12 @@ pub(crate) fn prepare(xy: &[f64]) -> (Vec<(f64, usize)>, Vec<f64>) {
 /// One sweep over the critical boxes [0, x] x [0, y] (closed: count/N - w x y) or
 /// [0, x) x [0, y) (open: w x y - count/N). `pts` sorted by x; `ys` any sorted set of
 /// critical y values that contains every point's y and 1. Returns the maximum and its corner.
-pub(crate) fn sweep_2d(pts: &[(f64, usize)], ys: &[f64], inv_n: f64, w: f64, closed: bool) -> (f64, [f64; 2]) {
+/// `report`: count the points off for a progress bar and stop early on Ctrl-C (the caller
+/// discards an interrupted result); only a top-level sweep reports.
+pub(crate) fn sweep_2d(pts: &[(f64, usize)], ys: &[f64], inv_n: f64, w: f64, closed: bool, report: bool) -> (f64, [f64; 2]) {
     let n = pts.len();
+    const STEP: usize = 4096;
+    let mut next_report = STEP;
     let (slopes, sign): (Vec<f64>, f64) = if closed { (ys.iter().map(|&y| -w * y).collect(), 1.0) } else { (ys.iter().map(|&y| w * y).collect(), -1.0) };
     let mut lines = Blocked::new(slopes, sign, inv_n, !closed);
     let (mut best, mut i) = ((f64::NEG_INFINITY, [0.0, 0.0]), 0);
@@ -199,6 +203,13 @@ pub(crate) fn sweep_2d(pts: &[(f64, usize)], ys: &[f64], inv_n: f64, w: f64, clo
             break;
         }
         k = i;
+        if report && k >= next_report {
+            crate::util::progress::advance(1); // one block of STEP points
+            next_report += STEP;
+            if crate::util::cancel::requested() {
+                break;
+            }
+        }
     }
     best
 }
@@ -208,7 +219,11 @@ pub(crate) fn star_2d_blocked(xy: &[f64]) -> (f64, [f64; 2], bool) {
     let n = xy.len() / 2;
     let inv_n = 1.0 / n as f64;
     let (pts, ys) = prepare(xy);
-    let run = |closed: bool| sweep_2d(&pts, &ys, inv_n, 1.0, closed);
+    let report = n >= 1 << 16; // about 0.1 s and more: worth a bar
+    if report {
+        crate::util::progress::expect(2 * (n / 4096) as u64); // blocks of 4096 points, two sweeps
+    }
+    let run = |closed: bool| sweep_2d(&pts, &ys, inv_n, 1.0, closed, report);
     let (c, o) = if n >= 4096 { rayon::join(|| run(true), || run(false)) } else { (run(true), run(false)) };
     // the plain sweep scans open boxes first at each x; on an exact tie prefer the open box
     if o.0 >= c.0 {

@@ -138,7 +138,7 @@ pub(crate) mod tests {
     fn unpruned(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool) -> f64 {
         if d == 2 {
             let (pts, ys) = crate::metrics::star::blocked::prepare(x);
-            return crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w, closed).0;
+            return crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w, closed, false).0;
         }
         let mut zs: Vec<f64> = x.chunks(d).map(|p| p[d - 1]).chain([1.0]).collect();
         zs.sort_by(f64::total_cmp);

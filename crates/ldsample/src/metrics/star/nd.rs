@@ -60,7 +60,7 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     let k = x.len() / d;
     if d == 2 {
         let (pts, ys) = crate::metrics::star::blocked::prepare(x);
-        let (v, c) = crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w, closed);
+        let (v, c) = crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w, closed, false);
         return (v, c.to_vec());
     }
     // sort rows by the last coordinate; stop at each distinct value and at 1
