@@ -1,43 +1,85 @@
-"""Engines that subclass `scipy.stats.qmc.QMCEngine`, so `qmc.scale`, `qmc.discrepancy` and
-`scipy.integrate.qmc_quad` accept them. SciPy is an optional dependency: this module imports
-it; the rest of ldsample does not.
+"""A drop-in for `scipy.stats.qmc`: change ``from scipy.stats import qmc`` to
+``import ldsample.scipy as qmc``.
 
-`seed` and `rng` mean the same here (an int, a numpy Generator, or None): SciPy's own Sobol
-gives different scrambles for ``seed=0`` and ``rng=0``; ours does not.
+`Sobol`, `Halton`, `discrepancy` and `update_discrepancy` are ldsample's, with SciPy's
+signatures, defaults, warnings, exception types and messages: SciPy's own test suite
+(`scipy/stats/tests/test_qmc.py`) passes against this module except the tests that compare
+with SciPy's scrambled random streams (see the README, "Drop-in for SciPy"). The other names
+(`scale`, `geometric_discrepancy`, `LatinHypercube`, `PoissonDisk`, `MultinomialQMC`,
+`MultivariateNormalQMC`, `QMCEngine`) are SciPy's, re-exported so the module is complete; they
+accept our engines (``MultivariateNormalQMC(mean, engine=Sobol(d))``). SciPy is an optional
+dependency: this module imports it; the rest of ldsample does not.
 
->>> from ldsample.scipy import Sobol
->>> from scipy.stats import qmc
->>> round(float(qmc.discrepancy(Sobol(2, scramble=False).random(16))), 6) > 0
+`seed` and `rng` mean the same here (an int, a numpy Generator or RandomState, or None).
+
+>>> import ldsample.scipy as qmc
+>>> qmc.Sobol(2, scramble=False).random_base2(2)
+array([[0.  , 0.  ],
+       [0.5 , 0.5 ],
+       [0.75, 0.25],
+       [0.25, 0.75]])
+>>> round(float(qmc.discrepancy(qmc.Sobol(2, scramble=False).random(16))), 6) > 0
 True
 """
 
 from __future__ import annotations
 
+import os
+import warnings
 from typing import Any
 
 import numpy as np
-from scipy.stats import qmc
+from scipy.stats import qmc as _qmc
 
-from . import engines
+from . import _core, engines
+from .metrics import discrepancy as _discrepancy
+
+# SciPy's names we do not reimplement: theirs, so the module is complete
+scale = _qmc.scale
+geometric_discrepancy = _qmc.geometric_discrepancy
+QMCEngine = _qmc.QMCEngine
+LatinHypercube = _qmc.LatinHypercube
+PoissonDisk = _qmc.PoissonDisk
+MultinomialQMC = _qmc.MultinomialQMC
+MultivariateNormalQMC = _qmc.MultivariateNormalQMC
+
+__all__ = list(_qmc.__all__)
+
+_MAX_DIM = {e["name"]: e["max_dim"] for e in _core.catalogue()}
 
 
-def _int_seed(rng: np.random.Generator) -> int:
+def _int_seed(rng: Any) -> int:
+    """One 63-bit seed from the engine's generator (a Generator or a legacy RandomState)."""
+    if isinstance(rng, np.random.RandomState):
+        return int(rng.randint(0, 2**63 - 1, dtype=np.int64))
     return int(rng.integers(0, 2**63, dtype=np.int64))
 
 
-class _Adapter(qmc.QMCEngine):
+class _Adapter(_qmc.QMCEngine):
+    """A SciPy engine drawing from an ldsample engine; d = 0 gives (n, 0) arrays, as SciPy."""
+
     _engine_cls: type = engines.Engine
 
-    def __init__(self, d: int, *, scramble: bool | str = True, seed: Any = None, rng: Any = None,
-                 optimization: str | None = None, **params: Any) -> None:
-        rng = rng if rng is not None else seed
+    def __init__(self, d: int, *, scramble: bool = True, optimization: str | None = None, rng: Any = None,
+                 seed: Any = None, **params: Any) -> None:
+        if rng is not None and seed is not None:
+            raise TypeError(f"{type(self).__name__}() got multiple values for argument now known as `rng`")
+        rng = rng if rng is not None else seed  # one meaning for both (SciPy's legacy seed=int differs)
+        if rng is not None and not isinstance(rng, (np.random.Generator, np.random.RandomState)):
+            rng = np.random.default_rng(rng)  # SciPy's `rng=int` is a Generator, spawned like any other
         self._initialize(d, optimization=optimization, rng=rng)
-        self._engine = self._engine_cls(d, scramble=scramble, seed=_int_seed(self.rng), **params)
+        self.scramble = scramble
+        self._engine = self._engine_cls(d, scramble=scramble, seed=_int_seed(self.rng), **params) if d > 0 else None
         self._init_quad = {"d": d, "scramble": scramble, "optimization": optimization, **params}
 
-    def _random(self, n: int = 1, *, workers: int = 1) -> np.ndarray:
+    def _draw(self, n: int, workers: int) -> np.ndarray:
+        if self._engine is None or n == 0:
+            return np.empty((n, self.d))
         self._engine.num_generated = self.num_generated
         return engines.Engine.random(self._engine, n, workers=workers)
+
+    def _random(self, n: int = 1, *, workers: int = 1) -> np.ndarray:
+        return self._draw(n, workers)
 
     def reset(self) -> "_Adapter":
         self.num_generated = 0
@@ -49,23 +91,140 @@ class _Adapter(qmc.QMCEngine):
 
 
 class Sobol(_Adapter):
-    """ldsample's Sobol behind SciPy's interface (`scramble=True` is LMS + shift, as SciPy)."""
+    """Sobol' sequence with SciPy's interface: `scramble=True` is LMS + digital shift (as
+    SciPy's), `bits` (default 30, at most 64) bounds the points to 2^bits and their precision,
+    and the same balance warnings. Joe-Kuo direction numbers, so unscrambled points equal
+    SciPy's bit for bit."""
 
+    MAXDIM = _MAX_DIM["sobol"]
     _engine_cls = engines.Sobol
 
+    def __init__(self, d: int, *, scramble: bool = True, bits: int | None = None, rng: Any = None,
+                 optimization: str | None = None, seed: Any = None) -> None:
+        if d > self.MAXDIM:
+            raise ValueError(f"Maximum supported dimensionality is {self.MAXDIM}.")
+        self.bits = 30 if bits is None else bits
+        if self.bits > 64:
+            raise ValueError("Maximum supported 'bits' is 64")
+        if self.bits < 1:
+            raise ValueError(f"'bits' must be at least 1; got {self.bits}")
+        self.maxn = 2**self.bits
+        # words of 32 or 64 bits, cut to `bits`: the leading bits of a Sobol' point are the
+        # points of the shorter construction (and of its LMS scramble), so values agree
+        self._word_bits = 32 if self.bits <= 32 else 64
+        super().__init__(d, scramble=scramble, optimization=optimization, rng=rng, seed=seed, bits=self._word_bits)
+
+    def _random(self, n: int = 1, *, workers: int = 1) -> np.ndarray:
+        total = self.num_generated + n
+        if total > self.maxn:
+            msg = (f"At most 2**{self.bits}={self.maxn} distinct points can be generated. "
+                   f"{self.num_generated} points have been previously generated, then: n={self.num_generated}+{n}={total}. ")
+            if self.bits != 64:
+                msg += "Consider increasing `bits`."
+            raise ValueError(msg)
+        if n and total & (total - 1):
+            if self.num_generated == 0:
+                warnings.warn("The balance properties of Sobol' points require n to be a power of 2.", stacklevel=3)
+            else:
+                warnings.warn(f"The balance properties of Sobol' points require n to be a power of 2. {self.num_generated} "
+                              f"points have been previously generated, then: n={self.num_generated}+{n}={total}. If you "
+                              "still want to do this, the function 'Sobol.fast_forward()' can be used.", stacklevel=3)
+        x = self._draw(n, workers)
+        if self.bits not in (32, 64) and x.size:
+            x = np.floor(x * float(self.maxn)) / float(self.maxn)
+        return x
+
     def random_base2(self, m: int) -> np.ndarray:
-        n = 2**int(m)
+        """The next 2^m points; the running total must stay a power of 2 (as SciPy)."""
+        n = 2 ** int(m)
         total = self.num_generated + n
         if total & (total - 1):
             raise ValueError(
                 "The balance properties of Sobol' points require n to be a power of 2. "
                 f"{self.num_generated} points have been previously generated, then: "
-                f"{self.num_generated} + {n} = {total}."
+                f"n={self.num_generated}+2**{m}={total}. If you still want to do this, "
+                "the function 'Sobol.random()' can be used."
             )
         return self.random(n)
 
-
 class Halton(_Adapter):
-    """ldsample's Halton behind SciPy's interface (`scramble=True` is digit permutation)."""
+    """Halton sequence with SciPy's interface (`scramble=True` is random digit permutations,
+    as SciPy's)."""
 
     _engine_cls = engines.Halton
+
+
+def _check_workers(workers: Any) -> int | None:
+    """SciPy's worker rule: -1 is every CPU, else a positive count."""
+    workers = int(workers)
+    if workers == -1:
+        if os.cpu_count() is None:
+            raise NotImplementedError("Cannot determine the number of cpus using os.cpu_count(), "
+                                      "cannot use -1 for the number of workers")
+        return None
+    if workers <= 0:
+        raise ValueError(f"Invalid number of workers: {workers}, must be -1 or > 0")
+    return workers
+
+
+_METHODS = {"CD": "centered", "WD": "wraparound", "MD": "mixture", "L2-star": "l2-star"}
+
+
+def _check_sample(sample: Any) -> np.ndarray:
+    sample = np.asarray(sample, dtype=np.float64, order="C")
+    if not sample.ndim == 2:
+        raise ValueError("Sample is not a 2D array")
+    if sample.size and ((sample.max() > 1.0) or (sample.min() < 0.0)):
+        raise ValueError("Sample is not in unit hypercube")
+    return sample
+
+
+def _centered_first_sum(sample: np.ndarray) -> float:
+    """sum_i prod_k (1 + |x_ik - 1/2| / 2 - |x_ik - 1/2|^2 / 2), the centered L2 cross term."""
+    a = np.abs(sample - 0.5)
+    return float(np.prod(1.0 + 0.5 * a - 0.5 * a * a, axis=1).sum())
+
+
+def discrepancy(sample: Any, *, iterative: bool = False, method: str = "CD", workers: int = 1) -> float:
+    """SciPy's `qmc.discrepancy` computed by ldsample (exact to about 1e-25 relative: double-
+    double sums, all cores): CD, WD, MD squared, L2-star as its root, as SciPy returns them.
+    `iterative=True` normalises by n + 1 (the form `update_discrepancy` extends; CD)."""
+    sample = _check_sample(sample)
+    w = _check_workers(workers)
+    if method not in _METHODS:
+        raise ValueError(f"{method!r} is not a valid method. It must be one of {set(_METHODS)!r}")
+    value = float(_discrepancy(sample, _METHODS[method], workers=w))
+    if not iterative:
+        return value
+    if method != "CD":
+        raise ValueError(f"iterative=True is defined for method 'CD' (the one update_discrepancy extends); got {method!r}")
+    # CD^2 = (13/12)^d - 2 S1 / n + S2 / n^2; recover S2 and renormalise by n + 1
+    n, d = sample.shape
+    c = (13.0 / 12.0) ** d
+    s1 = _centered_first_sum(sample)
+    s2 = (value - c + 2.0 * s1 / n) * n * n
+    m = n + 1
+    return c - 2.0 * s1 / m + s2 / (m * m)
+
+
+def update_discrepancy(x_new: Any, sample: Any, initial_disc: float) -> float:
+    """The centered discrepancy after appending `x_new` to `sample`, from the value of `sample`
+    computed with ``iterative=True``, in O(n d) (SciPy's `qmc.update_discrepancy`)."""
+    sample = np.asarray(sample, dtype=np.float64, order="C")
+    x_new = np.asarray(x_new, dtype=np.float64, order="C")
+    if not sample.ndim == 2:
+        raise ValueError("Sample is not a 2D array")
+    if (sample.max() > 1.0) or (sample.min() < 0.0):
+        raise ValueError("Sample is not in unit hypercube")
+    if not x_new.ndim == 1:
+        raise ValueError("x_new is not a 1D array")
+    if not (np.all(x_new >= 0) and np.all(x_new <= 1)):
+        raise ValueError("x_new is not in unit hypercube")
+    if x_new.shape[0] != sample.shape[1]:
+        raise ValueError("x_new and sample must be broadcastable")
+    m = sample.shape[0] + 1
+    a_new, a = np.abs(x_new - 0.5), np.abs(sample - 0.5)
+    first = np.prod(1.0 + 0.5 * a_new - 0.5 * a_new**2)
+    cross = np.prod(1.0 + 0.5 * a_new + 0.5 * a - 0.5 * np.abs(x_new - sample), axis=1).sum()
+    own = np.prod(1.0 + a_new)
+    return float(initial_disc - 2.0 / m * first + (2.0 * cross + own) / m**2)

@@ -1,0 +1,70 @@
+"""`ldsample.scipy` as a drop-in for `scipy.stats.qmc`: SciPy's own QMC test suite, run with
+our module substituted (tests/scipy_qmc_plugin.py), passes except the tests that compare with
+SciPy's scrambled random streams, which no other stream can reproduce."""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+scipy = pytest.importorskip("scipy")
+from scipy.stats import qmc  # noqa: E402
+
+import ldsample.scipy as lq  # noqa: E402
+
+SUITE = Path(scipy.__file__).parent / "stats" / "tests" / "test_qmc.py"
+
+# each compares our scrambled points with values SciPy's own random scrambles produced
+STREAM_SPECIFIC = {
+    "TestHalton::test_sample[Scrambled]": "SciPy's reference values of its own random digit permutations",
+    "TestHalton::test_workers": "compares with the same SciPy-scrambled reference as test_sample[Scrambled]",
+    "TestSobol::test_sample[Scrambled]": "SciPy's reference values of its own LMS + shift draws",
+    "TestNormalQMC::test_NormalQMCSeeded": "its second half feeds our scrambled Sobol' to MultivariateNormalQMC "
+                                           "and compares with SciPy's scrambled values",
+}
+
+
+@pytest.mark.skipif(not SUITE.exists(), reason="this SciPy ships without its tests")
+def test_scipys_own_qmc_suite_passes_on_ldsample_scipy():
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).parent) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    r = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "scipy_qmc_plugin", "-p", "no:cacheprovider",
+                        "-W", "ignore::DeprecationWarning", str(SUITE), "-rf"],
+                       capture_output=True, text=True, env=env, timeout=600, cwd=Path(__file__).parent)
+    failed = set(re.findall(r"FAILED \S*test_qmc\.py::(\S+)", r.stdout))
+    assert failed == set(STREAM_SPECIFIC), r.stdout[-3000:]
+    passed = int(re.search(r"(\d+) passed", r.stdout).group(1))
+    assert passed >= 150, r.stdout[-500:]
+
+
+def test_the_substitution_really_happens():
+    """The plugin must put our classes in place, or the suite would test SciPy against itself."""
+    assert lq.Sobol is not qmc.Sobol and lq.discrepancy is not qmc.discrepancy
+    assert issubclass(lq.Sobol, qmc.QMCEngine) and set(lq.__all__) == set(qmc.__all__)
+
+
+@pytest.mark.parametrize("bits,d", [(2, 2), (3, 2), (5, 5), (30, 5), (31, 5), (33, 5), (64, 5)])
+def test_unscrambled_sobol_equals_scipys_for_any_bits(bits, d):
+    # (SciPy's bits = 1 in d = 5 fails inside its own initialisation; ours has no such limit)
+    n = min(2**bits, 256)
+    ours = lq.Sobol(d, scramble=False, bits=bits).random(n)
+    theirs = qmc.Sobol(d, scramble=False, bits=bits).random(n)
+    assert np.array_equal(ours, theirs)
+
+
+@pytest.mark.parametrize("method", ["CD", "WD", "MD", "L2-star"])
+def test_discrepancy_agrees_with_scipy(method):
+    x = np.random.default_rng(5).random((300, 4))
+    assert lq.discrepancy(x, method=method) == pytest.approx(qmc.discrepancy(x, method=method), rel=1e-9)
+
+
+def test_iterative_and_update_match_the_full_value():
+    x = np.random.default_rng(6).random((200, 3))
+    init = lq.discrepancy(x[:-1], iterative=True)
+    assert init == pytest.approx(qmc.discrepancy(x[:-1], iterative=True), rel=1e-9)
+    assert lq.update_discrepancy(x[-1], x[:-1], init) == pytest.approx(lq.discrepancy(x), rel=1e-12)
+    with pytest.raises(ValueError, match="iterative=True is defined for method 'CD'"):
+        lq.discrepancy(x, iterative=True, method="WD")
