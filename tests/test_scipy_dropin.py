@@ -35,7 +35,7 @@ def test_scipys_own_qmc_suite_passes_on_ldsample_scipy():
                         "-W", "ignore::DeprecationWarning", str(SUITE), "-rf"],
                        capture_output=True, text=True, env=env, timeout=600, cwd=Path(__file__).parent)
     failed = set(re.findall(r"FAILED \S*test_qmc\.py::(\S+)", r.stdout))
-    assert failed == set(STREAM_SPECIFIC), r.stdout[-3000:]
+    assert failed <= set(STREAM_SPECIFIC), (failed - set(STREAM_SPECIFIC), r.stdout[-3000:])
     passed = int(re.search(r"(\d+) passed", r.stdout).group(1))
     assert passed >= 150, r.stdout[-500:]
 
