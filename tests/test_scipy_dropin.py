@@ -25,6 +25,8 @@ STREAM_SPECIFIC = {
     "TestSobol::test_sample[Scrambled]": "SciPy's reference values of its own LMS + shift draws",
     "TestNormalQMC::test_NormalQMCSeeded": "its second half feeds our scrambled Sobol' to MultivariateNormalQMC "
                                            "and compares with SciPy's scrambled values",
+    "TestUtils::test_geometric_discrepancy": "its last case measures a LatinHypercube sample of SciPy's random stream "
+                                             "against that sample's value (the exact cases before it pass)",
 }
 
 
@@ -68,3 +70,31 @@ def test_iterative_and_update_match_the_full_value():
     assert lq.update_discrepancy(x[-1], x[:-1], init) == pytest.approx(lq.discrepancy(x), rel=1e-12)
     with pytest.raises(ValueError, match="iterative=True is defined for method 'CD'"):
         lq.discrepancy(x, iterative=True, method="WD")
+
+
+@pytest.mark.parametrize("scramble", [True, False])
+def test_latin_hypercube_of_strength_two(scramble):
+    p, d = 7, 8
+    x = lq.LatinHypercube(d, strength=2, scramble=scramble, rng=3).random(p * p)
+    for j in range(d):
+        assert sorted((x[:, j] * p * p).astype(int)) == list(range(p * p))
+        for k in range(j):
+            assert len({(int(a * p), int(b * p)) for a, b in x[:, [j, k]]}) == p * p
+    again = lq.LatinHypercube(d, strength=2, scramble=scramble, rng=3)
+    assert np.array_equal(again.random(p * p), x)
+    assert np.array_equal(again.reset().random(p * p), x)  # reset: the same sets again, as SciPy
+
+
+def test_n_rooks_parameters_in_the_core():
+    x = ldsample_points("n-rooks", 25, 6, seed=1, strength=2, centered=True)
+    assert np.allclose(np.sort(x, axis=0), ((np.arange(25) + 0.5) / 25)[:, None])
+    with pytest.raises(ValueError, match="too small for d"):
+        ldsample_points("n-rooks", 25, 7, seed=1, strength=2)
+    with pytest.raises(ValueError, match="not a valid strength"):
+        ldsample_points("n-rooks", 25, 2, seed=1, strength=3)
+
+
+def ldsample_points(*args, **kw):
+    import ldsample
+
+    return ldsample.points(*args, **kw)

@@ -1,12 +1,12 @@
 """A drop-in for `scipy.stats.qmc`: change ``from scipy.stats import qmc`` to
 ``import ldsample.scipy as qmc``.
 
-`Sobol`, `Halton`, `discrepancy` and `update_discrepancy` are ldsample's, with SciPy's
+`Sobol`, `Halton`, `LatinHypercube`, `discrepancy` and `update_discrepancy` are ldsample's, with SciPy's
 signatures, defaults, warnings, exception types and messages: SciPy's own test suite
 (`scipy/stats/tests/test_qmc.py`) passes against this module except the tests that compare
 with SciPy's scrambled random streams (see the README, "Drop-in for SciPy"). The other names
-(`scale`, `geometric_discrepancy`, `LatinHypercube`, `PoissonDisk`, `MultinomialQMC`,
-`MultivariateNormalQMC`, `QMCEngine`) are SciPy's, re-exported so the module is complete; they
+(`scale`, `geometric_discrepancy`, `PoissonDisk`, `MultinomialQMC`, `MultivariateNormalQMC`,
+`QMCEngine`) are SciPy's, re-exported so the module is complete; they
 accept our engines (``MultivariateNormalQMC(mean, engine=Sobol(d))``). SciPy is an optional
 dependency: this module imports it; the rest of ldsample does not.
 
@@ -38,7 +38,6 @@ from .metrics import discrepancy as _discrepancy
 scale = _qmc.scale
 geometric_discrepancy = _qmc.geometric_discrepancy
 QMCEngine = _qmc.QMCEngine
-LatinHypercube = _qmc.LatinHypercube
 PoissonDisk = _qmc.PoissonDisk
 MultinomialQMC = _qmc.MultinomialQMC
 MultivariateNormalQMC = _qmc.MultivariateNormalQMC
@@ -69,8 +68,11 @@ class _Adapter(_qmc.QMCEngine):
             rng = np.random.default_rng(rng)  # SciPy's `rng=int` is a Generator, spawned like any other
         self._initialize(d, optimization=optimization, rng=rng)
         self.scramble = scramble
-        self._engine = self._engine_cls(d, scramble=scramble, seed=_int_seed(self.rng), **params) if d > 0 else None
+        self._engine = self._make_engine(d, scramble, params) if d > 0 else None
         self._init_quad = {"d": d, "scramble": scramble, "optimization": optimization, **params}
+
+    def _make_engine(self, d: int, scramble: bool, params: dict) -> Any:
+        return self._engine_cls(d, scramble=scramble, seed=_int_seed(self.rng), **params)
 
     def _draw(self, n: int, workers: int) -> np.ndarray:
         if self._engine is None or n == 0:
@@ -152,6 +154,37 @@ class Halton(_Adapter):
     as SciPy's)."""
 
     _engine_cls = engines.Halton
+
+
+class LatinHypercube(_Adapter):
+    """Latin hypercube with SciPy's interface, from ldsample's `n-rooks`: every `random(n)` is
+    a new set of n points, one per 1/n stratum in every dimension; ``scramble=False`` puts
+    each at its stratum's centre; ``strength=2`` (n = p^2, p prime, d <= p + 1) adds one
+    point per cell of every 2D p x p grid (Tang's orthogonal-array construction on Bose's
+    array). `optimization` ("random-cd", "lloyd") is SciPy's post-processing."""
+
+    def __init__(self, d: int, *, scramble: bool = True, strength: int = 1, optimization: str | None = None,
+                 rng: Any = None, seed: Any = None) -> None:
+        if strength not in (1, 2):
+            raise ValueError(f"{strength!r} is not a valid strength. It must be one of {{1, 2}}")
+        self.strength = strength
+        super().__init__(d, scramble=scramble, optimization=optimization, rng=rng, seed=seed)
+        self._init_quad["strength"] = strength
+
+    def _make_engine(self, d: int, scramble: bool, params: dict) -> Any:
+        return None  # not a sequence: each draw builds its own set
+
+    def _random(self, n: int = 1, *, workers: int = 1) -> np.ndarray:
+        if self.d == 0 or n == 0:
+            return np.empty((n, self.d))
+        g = _core.Generator("n-rooks", self.d, "none", _int_seed(self.rng), n,
+                            {"strength": self.strength, "centered": not self.scramble})
+        return g.fill(0, n, "float64", workers)
+
+    def reset(self) -> "LatinHypercube":
+        """Back to the first draw: the same sets again (as SciPy)."""
+        _qmc.QMCEngine.reset(self)
+        return self
 
 
 def _check_workers(workers: Any) -> int | None:

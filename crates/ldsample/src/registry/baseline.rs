@@ -145,7 +145,11 @@ pub(crate) fn entries() -> Vec<Entry> {
                 kind: "point set",
                 doc: "N-rooks / Latin hypercube: one point per 1/N stratum in every dimension",
                 randomizations: NONE_ONLY,
-                params: vec![param("size", "n", "the set size N")],
+                params: vec![
+                    param("size", "n", "the set size N"),
+                    param("strength", "1", "1: Latin hypercube; 2: also one point per cell of every 2D p x p grid (N = p^2, p prime, d <= p + 1)"),
+                    param("centered", "false", "each point at the centre of its stratum"),
+                ],
                 integer: None,
                 max_dim: MAX_FREE_DIM,
             },
@@ -153,7 +157,14 @@ pub(crate) fn entries() -> Vec<Entry> {
             build: |r| {
                 let n = r.need_size()?;
                 crate::util::limits::check_output(n, r.d as u64, 4)?;
-                Ok((Arc::new(Unit { seq: NRooks::new(n, r.d, r.seed_or_entropy())?, reseed: None }), n as u128))
+                let seed = r.seed_or_entropy();
+                let rooks = match r.rd.int("strength")?.unwrap_or(1) {
+                    1 => NRooks::new(n, r.d, seed)?,
+                    2 => NRooks::orthogonal(n, r.d, seed)?,
+                    s => return Err(Error::invalid(format!("n-rooks: {s} is not a valid strength; allowed 1 or 2"))),
+                };
+                let rooks = rooks.with_centering(r.rd.boolean("centered")?.unwrap_or(false));
+                Ok((Arc::new(Unit { seq: rooks, reseed: None }), n as u128))
             },
         },
         Entry {

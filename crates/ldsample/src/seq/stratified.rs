@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::seq::Sequence;
-use crate::util::hash::purpose::{STREAM_JITTER, STREAM_ROOKS_PERM};
+use crate::util::hash::purpose::{STREAM_JITTER, STREAM_OA_PERM, STREAM_ROOKS_PERM};
 use crate::util::hash::u64_to_unit_f64;
 use crate::util::parallel::par_rows;
 use crate::util::pcg::Pcg64;
@@ -99,6 +99,19 @@ pub struct NRooks {
     pub n: u64,
     perms: Vec<Vec<u32>>,
     seed: u64,
+    /// Each point at the centre of its stratum instead of uniform in it.
+    pub centered: bool,
+}
+
+/// A seeded permutation of 0..n (Fisher-Yates on PCG64 stream `stream`).
+fn permutation(n: u32, seed: u64, stream: u64) -> Vec<u32> {
+    let mut g = Pcg64::new(seed, stream);
+    let mut p: Vec<u32> = (0..n).collect();
+    for i in (1..p.len()).rev() {
+        let k = g.below(i as u64 + 1) as usize;
+        p.swap(i, k);
+    }
+    p
 }
 
 impl NRooks {
@@ -108,18 +121,55 @@ impl NRooks {
             return Err(Error::too_large(format!("n-rooks: N={n} exceeds the limit of {} points", u32::MAX)));
         }
         crate::util::limits::check_table(&format!("n-rooks with N={n} in d={d} (one permutation per dimension)"), n.saturating_mul(d as u64), 4)?;
+        let perms = (0..d).map(|j| permutation(n as u32, seed, STREAM_ROOKS_PERM + j as u64)).collect();
+        Ok(NRooks { d, n, perms, seed, centered: false })
+    }
+
+    /// A Latin hypercube of strength 2 (Tang 1993): N = p^2 points (p prime), d <= p + 1, whose
+    /// every 2D projection has one point in each cell of the p x p grid, and every 1D
+    /// projection one point per 1/N stratum. Built on Bose's orthogonal array OA(p^2, p + 1,
+    /// p, 2): row (i, j) has symbols i, j, j + i, j + 2 i, ... (mod p); each column's symbols
+    /// are permuted, and the p rows holding a symbol s take the strata s p .. s p + p - 1 in
+    /// a seeded order.
+    pub fn orthogonal(n: u64, d: usize, seed: u64) -> Result<Self> {
+        let p = (n as f64).sqrt().round() as u64;
+        if p * p != n || !crate::arith::factor::is_prime_u64(p) {
+            return Err(Error::invalid(format!("n-rooks strength 2: n is not the square of a prime number (N = {n}; the Bose orthogonal array needs N = p^2, p prime)")));
+        }
+        if d as u64 > p + 1 {
+            return Err(Error::invalid(format!("n-rooks strength 2: n is too small for d: N = {n} = {p}^2 allows d <= p + 1 = {}; got d = {d}", p + 1)));
+        }
+        crate::util::limits::check_table(&format!("n-rooks strength 2 with N={n} in d={d}"), n.saturating_mul(d as u64), 4)?;
+        let (pu, nu) = (p as u32, n as u32);
         let perms = (0..d)
-            .map(|j| {
-                let mut g = Pcg64::new(seed, STREAM_ROOKS_PERM + j as u64);
-                let mut p: Vec<u32> = (0..n as u32).collect();
-                for i in (1..p.len()).rev() {
-                    let k = g.below(i as u64 + 1) as usize;
-                    p.swap(i, k);
-                }
-                p
+            .map(|k| {
+                let stream = STREAM_OA_PERM + k as u64 * (p + 1);
+                let symbols = permutation(pu, seed, stream);
+                let levels: Vec<Vec<u32>> = (0..pu).map(|s| permutation(pu, seed, stream + 1 + s as u64)).collect();
+                let mut seen = vec![0u32; p as usize];
+                (0..nu)
+                    .map(|r| {
+                        let (i, j) = (r / pu, r % pu);
+                        let sym = if k == 0 { i } else { (j as u64 + (k as u64 - 1) * i as u64) as u32 % pu };
+                        let s = symbols[sym as usize];
+                        let rank = seen[s as usize];
+                        seen[s as usize] += 1;
+                        s * pu + levels[s as usize][rank as usize]
+                    })
+                    .collect()
             })
             .collect();
-        Ok(NRooks { d, n, perms, seed })
+        Ok(NRooks { d, n, perms, seed, centered: false })
+    }
+
+    /// The same strata with each point at its stratum's centre, (a + 1/2) / N.
+    pub fn with_centering(mut self, centered: bool) -> Self {
+        self.centered = centered;
+        self
+    }
+
+    fn unit(&self, index: u64, dim: usize, u: f64) -> f64 {
+        in_stratum(self.perms[dim][index as usize] as u64, if self.centered { 0.5 } else { u }, self.n)
     }
 
     /// Rows start.. of the set.
@@ -135,7 +185,7 @@ impl NRooks {
             for (r, row) in chunk.chunks_exact_mut(d).enumerate() {
                 let i = (first + r as u64) as usize;
                 for (j, o) in row.iter_mut().enumerate() {
-                    *o = T::from_unit(in_stratum(self.perms[j][i] as u64, u64_to_unit_f64(g.next_u64()), self.n));
+                    *o = T::from_unit(self.unit(i as u64, j, u64_to_unit_f64(g.next_u64())));
                 }
             }
         });
@@ -171,7 +221,7 @@ impl Sequence for NRooks {
     }
     fn value(&self, index: u64, dim: usize) -> f64 {
         let u = u64_to_unit_f64(Pcg64::at(self.seed, STREAM_JITTER, index as u128 * self.d as u128 + dim as u128).next_u64());
-        in_stratum(self.perms[dim][index as usize] as u64, u, self.n)
+        self.unit(index, dim, u)
     }
     fn fill<T: FromUnit>(&self, start: u64, out: &mut [T]) -> Result<()> {
         self.fill_units(start, out)
@@ -216,5 +266,41 @@ mod tests {
                 seen[s] = true;
             }
         }
+    }
+
+    #[test]
+    fn strength_two_stratifies_every_pair_of_dimensions() {
+        for (p, d) in [(2u64, 3usize), (5, 6), (7, 4), (11, 12)] {
+            let n = p * p;
+            for centered in [false, true] {
+                let r = NRooks::orthogonal(n, d, 3).unwrap().with_centering(centered);
+                let mut out = vec![0.0f64; (n as usize) * d];
+                r.fill_units(0, &mut out).unwrap();
+                for j in 0..d {
+                    // a Latin hypercube in every column
+                    let mut s: Vec<usize> = out.chunks(d).map(|row| (row[j] * n as f64) as usize).collect();
+                    s.sort();
+                    assert_eq!(s, (0..n as usize).collect::<Vec<_>>(), "p={p} column {j}");
+                    if centered {
+                        assert!(out.chunks(d).all(|row| ((row[j] * n as f64).fract() - 0.5).abs() < 1e-9));
+                    }
+                    // every 2D projection covers the p x p grid once
+                    for k in 0..j {
+                        let mut cells: Vec<usize> = out.chunks(d).map(|row| (row[j] * p as f64) as usize * p as usize + (row[k] * p as f64) as usize).collect();
+                        cells.sort();
+                        assert_eq!(cells, (0..n as usize).collect::<Vec<_>>(), "p={p} columns {k},{j}");
+                    }
+                }
+                // random access equals the bulk fill
+                for (i, row) in out.chunks(d).enumerate() {
+                    for (j, &v) in row.iter().enumerate() {
+                        assert_eq!(r.value(i as u64, j).to_bits(), v.to_bits());
+                    }
+                }
+            }
+        }
+        assert!(NRooks::orthogonal(16, 2, 1).unwrap_err().message().contains("not the square of a prime"));
+        assert!(NRooks::orthogonal(5, 2, 1).unwrap_err().message().contains("not the square of a prime"));
+        assert!(NRooks::orthogonal(9, 5, 1).unwrap_err().message().contains("too small for d"));
     }
 }

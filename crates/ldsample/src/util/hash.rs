@@ -41,6 +41,9 @@ pub(crate) mod purpose {
     pub const STREAM_POISSON: u64 = 3;
     /// First PCG64 stream of the N-rooks column permutations (one stream per column above it).
     pub const STREAM_ROOKS_PERM: u64 = 1 << 32;
+    /// First PCG64 stream of the orthogonal-array Latin hypercube's symbol and level
+    /// permutations (one stream per column above it).
+    pub const STREAM_OA_PERM: u64 = 1 << 33;
     /// PCG64 stream of the threshold-accepting walk of `star-bound`.
     pub const STREAM_STAR_BOUND: u64 = 0x5441;
     /// PCG64 stream of a seeded GFSR m-sequence fill.
