@@ -1,16 +1,59 @@
-"""The docstring examples run and print what they say."""
+"""The documentation site (scripts/docs.sh): builds with warnings as errors, has every page,
+the CLI reference lists every subcommand (generated from the parser), the Python reference
+the public functions, the Rust reference sits beside it, and the pages load in a real
+browser without console errors."""
 
-import doctest
-import importlib
+import os
+import shutil
+import subprocess
+from pathlib import Path
 
 import pytest
 
-MODULES = ["ldsample", "ldsample._api", "ldsample.engines", "ldsample.scipy", "ldsample.metrics", "ldsample.search", "ldsample.stats", "ldsample.rendering", "ldsample.warps"]
+ROOT = Path(__file__).resolve().parent.parent
+HTML = ROOT / "docs" / "_build" / "html"
+PAGES = ["index", "getting-started", "choosing-a-sampler", "measuring-quality", "reproducing", "embedding",
+         "dropin", "cli", "python-api", "rust-api"]
 
 
-@pytest.mark.parametrize("name", MODULES)
-def test_docstring_examples(name):
-    module = importlib.import_module(name)
-    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.failed == 0
-    assert name == "ldsample.scipy" or result.attempted > 0
+@pytest.fixture(scope="module")
+def site():
+    r = subprocess.run(["bash", str(ROOT / "scripts" / "docs.sh")], capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-4000:]
+    return HTML
+
+
+def test_every_page_is_built(site):
+    for page in PAGES:
+        assert (site / f"{page}.html").stat().st_size > 2000, page
+    assert (site / "rust" / "ldsample" / "index.html").exists()
+
+
+def test_references_are_generated(site):
+    from ldsample import cli
+
+    cli_page = (site / "cli.html").read_text()
+    for name in cli.build_parser()._subparsers._group_actions[0].choices:
+        assert f"ldsample {name}" in cli_page, name
+    api = (site / "python-api.html").read_text()
+    for name in ("ldsample.points", "ldsample.discrepancy", "ldsample.scipy.Sobol", "ldsample.qmcpy.DigitalNetB2"):
+        assert name in api, name
+
+
+def test_pages_load_in_a_real_browser(site, tmp_path):
+    browser = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)
+    if browser is None:
+        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
+            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
+        pytest.skip("no chromium on this machine")
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+             f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000"]
+    for page in ("index", "cli", "python-api"):
+        r = subprocess.run([browser, *flags, "--dump-dom", (site / f"{page}.html").as_uri()], capture_output=True, text=True, timeout=120)
+        assert "ldsample" in r.stdout, (page, r.stderr[-1000:])
+        console = [ln for ln in r.stderr.splitlines() if "Uncaught" in ln or ("CONSOLE" in ln and "error" in ln.lower())]
+        assert not console, (page, console)
+    shot = tmp_path / "docs.png"
+    subprocess.run([browser, *flags, "--window-size=1280,1000", f"--screenshot={shot}", (site / "index.html").as_uri()],
+                   capture_output=True, text=True, timeout=120)
+    assert shot.exists() and shot.stat().st_size > 5000

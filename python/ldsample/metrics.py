@@ -75,20 +75,48 @@ def discrepancy(
 ) -> float | dict[str, Any]:
     """The discrepancy of the points `x` (shape (n, d), in [0, 1]).
 
-    Methods:
-    - ``star``: exact star discrepancy D*_N = sup |#(P in [0, t))/N - vol| over anchored
-      boxes (d = 1 closed form; d = 2 O(N^1.5); d >= 3 O(N^(d - 1/2))).
-    - ``star-bound``: threshold accepting (Gnewuch, Wahlstrom, Winzen 2012), a certified lower
-      bound on D* for any d; ``exact`` is False in the detail.
-    - ``extreme``: exact unanchored-box discrepancy in 2D.
-    - ``l2-star``, ``centered``, ``wraparound``, ``mixture``, ``symmetric``: L2 discrepancies,
-      exact to about 1e-25 relative (double-double sums). As in ``scipy.stats.qmc.discrepancy``,
-      L2-star is returned as a root and the others squared; ``squared=True/False`` chooses.
+    Parameters
+    ----------
+    x : array_like, shape (n, d)
+        The points. A 1-D array is one point and is refused (pass ``x[:, None]``).
+    method : str
+        ``star``: exact star discrepancy, the supremum over anchored boxes [0, t) of the
+        local discrepancy (d = 1 closed form; d = 2 O(N^1.5); d >= 3 O(N^(d - 1/2))).
+        ``star-bound``: threshold accepting (Gnewuch, Wahlstrom, Winzen 2012), a certified
+        lower bound on D* for any d (``exact`` is False in the detail). ``extreme``: exact
+        unanchored-box discrepancy in 2D. ``l2-star``, ``centered``, ``wraparound``,
+        ``mixture``, ``symmetric``: L2 discrepancies, exact to about 1e-25 relative
+        (double-double sums).
+    normalized : bool
+        False gives the count form N * D (the paper's), for the star-type methods.
+    squared : bool or None
+        For the L2 methods: as in ``scipy.stats.qmc.discrepancy``, L2-star is returned as a
+        root and the others squared unless this chooses.
+    detail : bool
+        Return a dict with the value, whether it is exact, and the extremal box.
+    iterations, seed : int
+        The threshold-accepting walk of ``star-bound``.
+    workers : int or None
+        Threads (None or -1: all cores); the result does not depend on it.
+    progress : bool or callable
+        True shows a bar on stderr for a long call; a callable f(done, total) receives the
+        counts instead. Ctrl-C stops any call (KeyboardInterrupt).
 
-    ``normalized=False`` gives the count form N * D (the paper's), for the star-type methods.
-    ``detail=True`` returns a dict with the value, whether it is exact, and the extremal box.
-    ``progress=True`` shows a bar on stderr for a long call (exact star in d >= 3, direct L2
-    sums); a callable f(done, total) receives the counts instead. Ctrl-C stops any call.
+    Returns
+    -------
+    float or dict
+
+    Raises
+    ------
+    ValueError
+        Points outside [0, 1], non-finite, of the wrong shape, an unknown method, or a
+        computation above the cost guard (it names the alternative).
+
+    Examples
+    --------
+    >>> import ldsample
+    >>> ldsample.discrepancy([[0.25], [0.75]])
+    0.25
     """
     if method not in METHODS:
         raise ValueError(f"unknown discrepancy method '{method}'; allowed: {', '.join(METHODS)}")

@@ -54,7 +54,7 @@ def pixel_discrepancy(
 
 
 def periodogram(x: Any, size: int = 128, *, workers: int | None = None, progress: Any = False) -> np.ndarray:
-    """P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N for integer k in [-size/2, size/2)^2, exact.
+    """The periodogram ``P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N`` for integer k in [-size/2, size/2)^2, exact.
     Row index k1 + size/2 (k1 along x), column k2 + size/2. Pass a list of point sets to
     average their periodograms. ``progress=True`` shows a bar on stderr for a long call (a
     callable f(done, total) receives the counts instead)."""
