@@ -211,3 +211,20 @@ def test_a_second_reproduce_into_the_same_folder_is_refused(tmp_path):
         with pytest.raises(RuntimeError, match="another `ldsample reproduce` is writing"):
             reproduce.run(tmp_path, preset="tiny", log=lambda s: None, progress=False, only=["figures"])
     reproduce.run(tmp_path, preset="tiny", log=lambda s: None, progress=False, only=["figures"])
+
+
+def test_error_maps_share_one_visible_scale(report):
+    """The signed error maps were almost white: each used a fixed +-0.25 scale. Now every map of
+    a grid uses three times the grid's median RMSE, drawn as a colour bar, and the report shows
+    renders and errors side by side."""
+    from ldsample.plot import error_scale
+
+    assert error_scale([0.1, 0.2, 0.3, None, float("nan")]) == pytest.approx(0.6)
+    summary = json.loads((report / "summary.json").read_text())
+    for scene in ("scene", "zoneplate"):
+        t = summary["sections"]["render"]["tables"][scene]
+        assert 0 < t["error_scale"] < 0.25
+        assert (report / t["error_colorbar"]).stat().st_size > 500
+        assert len(t["grid"]) >= 5 and all((report / c["error"]).exists() and (report / c["image"]).exists() for c in t["grid"])
+    html_text = (report / "index.html").read_text()
+    assert "image-rendering:pixelated" in html_text and "one colour scale" in html_text

@@ -115,6 +115,32 @@ def save_error_image(err: np.ndarray, out: str | Path, limit: float | None = Non
     return out
 
 
+def error_scale(rmses) -> float:
+    """The one symmetric colour limit for a grid of signed error maps: three times the grid's
+    median RMSE, so typical errors span the colour range instead of hugging white."""
+    r = np.asarray([v for v in rmses if v is not None and np.isfinite(v) and v > 0], dtype=float)
+    return float(3.0 * np.median(r)) if r.size else 1.0
+
+
+def save_error_colorbar(limit: float, out: str | Path, label: str = "render - reference") -> Path:
+    """A horizontal colour bar for error maps saved with `save_error_image(..., limit=limit)`."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(4.0, 0.8))
+    ax.imshow(np.linspace(-limit, limit, 256)[None, :], cmap="RdBu_r", vmin=-limit, vmax=limit, aspect="auto",
+              extent=(-limit, limit, 0, 1))
+    ax.set_yticks([])
+    ax.set_xticks([-limit, 0.0, limit])
+    ax.set_xticklabels([f"{-limit:.3g}", "0", f"+{limit:.3g}"], fontsize=7)
+    ax.set_xlabel(label, fontsize=7)
+    fig.subplots_adjust(left=0.05, right=0.95, bottom=0.62, top=0.95)
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, format="png", dpi=120)
+    plt.close(fig)
+    return out
+
+
 def plot_convergence(results: list[dict], out: str | Path, title: str = "") -> Path:
     """Log-log RMSE against spp with 95% intervals and fitted slopes, one line per result."""
     plt = _pyplot()

@@ -58,6 +58,22 @@ class Doc:
                       f"<figcaption>{html.escape(alt)}</figcaption></figure>")
         self.m.append(f"\n![{alt}]({rel})\n")
 
+    def image_grid(self, cells: list[tuple[str, str]], columns: int) -> None:
+        """Images side by side, `columns` per row, scaled with nearest-neighbour sampling so
+        that pixels stay pixels (renders and error maps compare cell by cell)."""
+        h = [f'<div style="display:grid;grid-template-columns:repeat({columns},1fr);gap:6px;align-items:start">']
+        for rel, alt in cells:
+            p = self.out / rel
+            if not p.exists():
+                h.append(f"<p class='warn'>(figure {html.escape(rel)} missing)</p>")
+                continue
+            data = base64.b64encode(p.read_bytes()).decode()
+            h.append(f'<figure style="margin:0"><img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" '
+                     f'style="width:100%;image-rendering:pixelated"><figcaption>{html.escape(alt)}</figcaption></figure>')
+            self.m.append(f"\n![{alt}]({rel})\n")
+        h.append("</div>")
+        self.h.append("".join(h))
+
     def table(self, header: list[str], rows: Iterable[list[Any]], caption: str = "") -> None:
         rows = [list(r) for r in rows]
         h = ["<table>"]
@@ -183,9 +199,14 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
                "zone plate (Fresnel integrals) and a converged Owen-Sobol scene; the middle column repeats the paper's protocol. "
                "Our images are smaller than 512^2 in the quick preset, and the paper's per-pixel protocol is inferred.", "note")
         for scene in ("zoneplate", "scene"):
-            d.image(f"images/{scene}_sobol-owen-scramble_16spp.png", f"{scene}: Owen-scrambled Sobol, 16 spp", "32%")
-            d.image(f"images/{scene}_sobol-owen-scramble_16spp_error.png", f"{scene}: its signed error (blue below, red above)", "32%")
-            d.image(f"images/{scene}_sobol-same_16spp_error.png", f"{scene}: error of one Sobol pattern reused in every pixel", "32%")
+            t = r["tables"][scene]
+            if "grid" not in t:  # a report cached before the shared scale
+                continue
+            d.para(f"{scene}, {t['grid_spp']} spp: every sampler's render and its signed error (blue below, red above), "
+                   f"all on one colour scale, +-{t['error_scale']:.3g} (three times the median RMSE of this grid).")
+            d.image(t["error_colorbar"], "colour scale of the error maps below", "32%")
+            cells = [c for cell in t["grid"] for c in ((cell["image"], cell["pattern"]), (cell["error"], f"{cell['pattern']}: error"))]
+            d.image_grid(cells, 6)
 
     if "lighting" in sec:
         L = sec["lighting"]
@@ -213,6 +234,9 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
         d.para("The paper found tables 4.8x faster for GFSR. On today's CPUs the GFSR recurrence is one XOR per word, so a table "
                "gains little for streams; it gains most where a point set would be rebuilt per pixel. K = 1 repeats one pattern "
                "and shows its structure in the error; K = 16 or more removes it.", "note")
+        if "table6_error_scale" in L:
+            d.image("images/zoneplate_gfsr_table_error_scale.png",
+                    f"one colour scale for the three maps, +-{L['table6_error_scale']:.3g}", "32%")
         for k in (1, 16, 256):
             d.image(f"images/zoneplate_gfsr_table{k}_error.png", f"GFSR lookup table, K = {k}: signed error", "32%")
         if "soft_shadows" in L:

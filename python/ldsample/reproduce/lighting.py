@@ -13,7 +13,7 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
     """Section 5: Figs. 7-12 (points on a spherical triangle), the direct-lighting RMSE study
     with the verdict on the > 47% claim, and Table 6 (lookup tables: speed and artifacts)."""
     from ..lighting import lighting_study
-    from ..plot import plot_spherical_triangle_points, save_error_image, save_image
+    from ..plot import error_scale, plot_spherical_triangle_points, save_error_colorbar, save_error_image, save_image
     from ..rendering import reference, render, rmse
     from ..warps import spherical_triangle
 
@@ -33,6 +33,7 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
     size = preset.image
     ref = reference("zoneplate", size)
     t6 = []
+    table_errors = []  # (K, signed error, rmse) of the GFSR tables
     # direct: each pixel generates its own samples (sequences continue a stream; point sets
     # are rebuilt per pixel, as a renderer without tables would)
     for label, name, strategy, scr in [("GFSR M521", "gfsr", "stream", "none"), ("GFSR full-period set", "gfsr-set", "scramble", "none"),
@@ -48,9 +49,13 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
             row[f"table{k}_rmse_255"] = rmse(timg, ref, scale=255)
             if name == "gfsr":
                 save_image(timg, out / "images" / f"zoneplate_gfsr_table{k}.png")
-                save_error_image(timg - ref, out / "images" / f"zoneplate_gfsr_table{k}_error.png", limit=0.25)
+                table_errors.append((k, timg - ref, rmse(timg, ref)))
         row["speedup_table16"] = row["direct_seconds"] / row["table16_seconds"]
         t6.append(row)
+    limit = error_scale([e[2] for e in table_errors])  # one colour scale for the three K
+    for k, err, _ in table_errors:
+        save_error_image(err, out / "images" / f"zoneplate_gfsr_table{k}_error.png", limit=limit)
+    save_error_colorbar(limit, out / "images" / "zoneplate_gfsr_table_error_scale.png")
     write_csv(out / "data" / "table6_lookup.csv", t6)
     # soft shadows: pixel position and light sample (4 dimensions) through the pixel sampler
     ssize = max(16, preset.image // 2)
@@ -68,5 +73,5 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
     save_image(sref / max(sref.max(), 1e-12), out / "images" / "light_reference.png")
     write_csv(out / "data" / "soft_shadow_rmse.csv", soft)
     return {"figure": str(png.relative_to(out)), "lighting": {k: study[k] for k in ("rows", "image_rows", "improvement_vs", "verdict")},
-            "table6": t6, "soft_shadows": {"size": ssize, "reference": sinfo, "rows": soft},
+            "table6": t6, "table6_error_scale": limit, "soft_shadows": {"size": ssize, "reference": sinfo, "rows": soft},
             "csv": ["data/lighting_rmse.csv", "data/table6_lookup.csv", "data/soft_shadow_rmse.csv"]}

@@ -13,7 +13,7 @@ from .protocol import RENDER_ROWS, Preset
 def section_render(out: Path, preset: Preset, seed: int) -> dict:
     """Tables 1, 2, 4, 5: render time and RMS error of every generator on both images, against
     the exact (zone plate) or converged (scene) reference and against the paper's jittered-256."""
-    from ..plot import save_error_image, save_image
+    from ..plot import error_scale, save_error_colorbar, save_error_image, save_image
     from ..rendering import reference, render, rmse
 
     size = preset.image
@@ -23,6 +23,7 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
         jit = reference(scene, size, kind="jittered-256")
         scale = 255.0 if scene == "zoneplate" else 1.0
         rows = []
+        errors = []  # (file, signed error, rmse) of the first spp: one colour scale for all of them
         for label, name, strategy, scr in RENDER_ROWS:
             for spp in preset.spp:
                 if _core.check_size(name, spp, 2) is not None:
@@ -31,7 +32,7 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                 if spp == preset.spp[0]:
                     slug = name + ("-" + scr if scr != "none" else "") + "-" + strategy
                     save_image(img, out / "images" / f"{scene}_{slug}_{spp}spp.png")
-                    save_error_image(img - ref, out / "images" / f"{scene}_{slug}_{spp}spp_error.png", limit=0.25)
+                    errors.append((f"images/{scene}_{slug}_{spp}spp_error.png", img - ref, rmse(img, ref), label))
                 k = (16, 64, 256).index(spp) if spp in (16, 64, 256) else None
                 rows.append({
                     "pattern": label, "generator": name, "strategy": strategy, "scramble": scr, "spp": spp,
@@ -40,6 +41,12 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                     "paper_seconds": PAPER_TIMES[scene].get(label, (None,) * 3)[k] if k is not None else None,
                     "paper_rmse": PAPER_RMSE[scene].get(label, (None,) * 3)[k] if k is not None else None,
                 })
+        limit = error_scale([e[2] for e in errors])
+        for f, err, _, _ in errors:
+            save_error_image(err, out / f, limit=limit)
+        bar = f"images/{scene}_error_scale.png"
+        save_error_colorbar(limit, out / bar)
+        grid = [{"pattern": lab, "image": f.replace("_error.png", ".png"), "error": f} for f, _, _, lab in errors]
         # each time relative to Sobol at the same spp, so that the two machines compare
         for r in rows:
             sob = next(x for x in rows if x["pattern"] == "Sobol" and x["spp"] == r["spp"])
@@ -55,5 +62,6 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                 tau[spp] = {"rmse": kendall_tau([r["paper_rmse"] for r in both], [r["rmse"] for r in both]),
                             "rmse_vs_jittered256": kendall_tau([r["paper_rmse"] for r in both], [r["rmse_vs_jittered256"] for r in both])}
         result["tables"][scene] = {"csv": f"data/{name[0]}.csv", "paper": name[1], "reference": info, "rows": rows,
-                                   "kendall_tau_vs_paper": tau}
+                                   "kendall_tau_vs_paper": tau, "error_scale": limit, "error_colorbar": bar,
+                                   "grid": grid, "grid_spp": preset.spp[0]}
     return result
