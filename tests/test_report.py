@@ -228,3 +228,11 @@ def test_error_maps_share_one_visible_scale(report):
         assert len(t["grid"]) >= 5 and all((report / c["error"]).exists() and (report / c["image"]).exists() for c in t["grid"])
     html_text = (report / "index.html").read_text()
     assert "image-rendering:pixelated" in html_text and "one colour scale" in html_text
+
+
+def test_tables_hold_one_number_per_cell(report):
+    """Cells packed three numbers as 'a / b / c'; now each number has its column, and the least
+    value of each column is in bold."""
+    html_text = (report / "index.html").read_text()
+    assert " / " not in "".join(re.findall(r"<td>(.*?)</td>", html_text))
+    assert "<td><strong>" in html_text and "least per column in bold" in html_text

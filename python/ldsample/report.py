@@ -74,14 +74,21 @@ class Doc:
         h.append("</div>")
         self.h.append("".join(h))
 
-    def table(self, header: list[str], rows: Iterable[list[Any]], caption: str = "") -> None:
+    def table(self, header: list[str], rows: Iterable[list[Any]], caption: str = "", best: Iterable[int] = ()) -> None:
+        """One number per cell; the columns listed in `best` have their least value in bold."""
         rows = [list(r) for r in rows]
+        lowest = {}
+        for j in best:
+            vals = [r[j] for r in rows if isinstance(r[j], (int, float)) and math.isfinite(r[j])]
+            if vals:
+                lowest[j] = min(vals)
         h = ["<table>"]
         if caption:
             h.append(f"<caption>{html.escape(caption)}</caption>")
         h.append("<tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in header) + "</tr>")
         for r in rows:
-            h.append("<tr>" + "".join(f"<td>{html.escape(_fmt(c))}</td>" for c in r) + "</tr>")
+            h.append("<tr>" + "".join(f"<td><strong>{html.escape(_fmt(c))}</strong></td>" if j in lowest and c == lowest[j]
+                                      else f"<td>{html.escape(_fmt(c))}</td>" for j, c in enumerate(r)) + "</tr>")
         h.append("</table>")
         self.h.append("".join(h))
         if caption:
@@ -157,11 +164,11 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
             t = r["tables"][scene]
             by = _rows_by(t["rows"])
             spps = sorted({int(x["spp"]) for x in t["rows"]})
-            d.table(["pattern", "strategy"] + [f"{s} spp: s (vs Sobol) / paper (vs Sobol)" for s in spps],
-                    [[p, next(iter(v.values()))["strategy"]] + [
-                        (f"{_fmt(v[s]['render_seconds'], 3)} ({_fmt(v[s]['time_vs_sobol'], 3)}) / "
-                         f"{_fmt(v[s]['paper_seconds'])} ({_fmt(v[s]['paper_time_vs_sobol'], 3)})") if s in v else "-"
-                        for s in spps] for p, v in by.items()], caption=f"{title} ({t['csv']})")
+            keys = ("render_seconds", "time_vs_sobol", "paper_time_vs_sobol")
+            d.table(["pattern", "strategy"] + [f"{s} spp: {c}" for s in spps for c in ("seconds", "vs Sobol", "paper vs Sobol")],
+                    [[p, next(iter(v.values()))["strategy"]] + [v[s][k] if s in v else None for s in spps for k in keys]
+                     for p, v in by.items()],
+                    caption=f"{title} ({t['csv']}); least per column in bold", best=range(2, 2 + 3 * len(spps)))
         d.para("Why times disagree: in the paper Sobol (XOR only) and good lattice points were cheapest, GFSR and Hammersley dearest. "
                "Here every deterministic pattern is generated once and reused (strategy 'same'), so all of them cost the same, "
                "and the pseudo-random streams are within 2x; what remains is the cost of evaluating the image.", "note")
@@ -172,11 +179,12 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
         section_meta("discrepancy")
         by = _rows_by(t["rows"])
         spps = sorted({int(x["spp"]) for x in t["rows"]})
-        d.table(["pattern", "strategy"] + [f"{s} spp: D* / L2* / paper" for s in spps],
-                [[p, next(iter(v.values()))["strategy"]] + [
-                    f"{_fmt(v[s]['star_mean'])} / {_fmt(v[s]['l2-star_mean'])} / {_fmt(v[s]['paper'])}" if s in v else "-"
-                    for s in spps] for p, v in by.items()],
-                caption=f"Mean over {t['pixels']} x {t['pixels']} pixels of the exact star discrepancy and the L2-star discrepancy ({t['csv']})")
+        keys = ("star_mean", "l2-star_mean", "paper")
+        d.table(["pattern", "strategy"] + [f"{s} spp: {c}" for s in spps for c in ("D*", "L2*", "paper")],
+                [[p, next(iter(v.values()))["strategy"]] + [v[s][k] if s in v else None for s in spps for k in keys]
+                 for p, v in by.items()],
+                caption=f"Mean over {t['pixels']} x {t['pixels']} pixels of the exact star discrepancy and the L2-star discrepancy "
+                        f"({t['csv']}); least per column in bold", best=range(2, 2 + 3 * len(spps)))
         d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
         d.para("The paper does not say which discrepancy it computed. Its values are about 0.6 of our L2-star and far below our "
                "exact D*; by rank order L2-star matches the paper best. Sobol and GFSR lowest, rand() highest holds in both.", "note")
@@ -189,10 +197,11 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
             t = r["tables"][scene]
             by = _rows_by(t["rows"])
             spps = sorted({int(x["spp"]) for x in t["rows"]})
-            d.table(["pattern"] + [f"{s} spp: ours / vs jittered-256 / paper" for s in spps],
-                    [[p] + [f"{_fmt(v[s]['rmse'])} / {_fmt(v[s]['rmse_vs_jittered256'])} / {_fmt(v[s]['paper_rmse'])}" if s in v else "-"
-                            for s in spps] for p, v in by.items()],
-                    caption=f"{title}, RMSE on the {unit} scale; reference: {t['reference'].get('method', 'exact')}")
+            keys = ("rmse", "rmse_vs_jittered256", "paper_rmse")
+            d.table(["pattern"] + [f"{s} spp: {c}" for s in spps for c in ("ours", "vs jittered-256", "paper")],
+                    [[p] + [v[s][k] if s in v else None for s in spps for k in keys] for p, v in by.items()],
+                    caption=f"{title}, RMSE on the {unit} scale; reference: {t['reference'].get('method', 'exact')}; "
+                            "least per column in bold", best=range(1, 1 + 3 * len(spps)))
             d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
         d.para("Why errors disagree: the paper measured against a jittered render at 256 samples per pixel, which is why its "
                "jittered row reads 0 at 256 spp and why that reference favours jittered sampling. Our first column uses the exact "
