@@ -236,3 +236,16 @@ def test_tables_hold_one_number_per_cell(report):
     html_text = (report / "index.html").read_text()
     assert " / " not in "".join(re.findall(r"<td>(.*?)</td>", html_text))
     assert "<td><strong>" in html_text and "least per column in bold" in html_text
+
+
+def test_point_set_panels_are_legible(report):
+    """The 11 point-set panels shared one 2000-pixel-wide strip; now each generator has its own
+    figure (panels of about 290 px) with its exact D* under each panel."""
+    from PIL import Image
+
+    summary = json.loads((report / "summary.json").read_text())
+    panels = summary["sections"]["figures"]["panels"]
+    assert len(panels) == len(summary["sections"]["figures"]["generators"])
+    for p in panels:
+        w, h = Image.open(report / p["figure"]).size
+        assert w >= 250 and h >= 250, (p, w, h)

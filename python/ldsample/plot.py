@@ -27,12 +27,16 @@ def plot_point_sets(
     *,
     grid: bool = True,
     title: str | None = None,
+    star: dict[str, dict[int, float]] | None = None,
+    panel_inches: float = 2.3,
 ) -> Path:
-    """Draws `rows` (label, {N: (N, 2) points}) as a grid of unit squares into a PNG."""
+    """Draws `rows` (label, {N: (N, 2) points}) as a grid of unit squares into a PNG; `star`
+    ({label: {N: D*}}) is written under each panel."""
     plt = _pyplot()
     ns = sorted({n for _, sets in rows for n in sets})
     # generators across, sizes down, as the paper's figures pair N = 16 and 64
-    fig, axes = plt.subplots(len(ns), len(rows), figsize=(2.3 * len(rows), 2.9 * len(ns) + 0.6), squeeze=False)
+    w = panel_inches
+    fig, axes = plt.subplots(len(ns), len(rows), figsize=(w * len(rows), (w + 0.6) * len(ns) + 0.6), squeeze=False)
     for c, (label, sets) in enumerate(rows):
         for r, n in enumerate(ns):
             ax = axes[r][c]
@@ -51,7 +55,9 @@ def plot_point_sets(
                     ax.axhline(t, color="0.85", lw=0.6, zorder=0)
                     ax.axvline(t, color="0.85", lw=0.6, zorder=0)
             ax.scatter(pts[:, 0], pts[:, 1], s=max(4.0, 60.0 / math.sqrt(n)), color="k", zorder=2, linewidths=0)
-            ax.set_title(f"{label}\nN = {n}", fontsize=8)
+            ax.set_title(f"{label}\nN = {n}", fontsize=8 if w < 2.5 else 10)
+            if star and label in star and n in star[label]:
+                ax.set_xlabel(f"D* = {star[label][n]:.4g}", fontsize=8 if w < 2.5 else 10)
     if title:
         fig.suptitle(title, fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.93 if title else 1))

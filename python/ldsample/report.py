@@ -147,7 +147,11 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
         f = sec["figures"]
         d.heading("1. Figs. 1-5: the point sets")
         section_meta("figures")
-        d.image(f["figure"], "Each generator's points in the unit square (generators across, N down)")
+        if "panels" in f:
+            d.para("Each generator's points in the unit square, N down, with the exact star discrepancy under each panel.")
+            d.image_grid([(p["figure"], p["label"]) for p in f["panels"]], 4)
+        else:
+            d.image(f["figure"], "Each generator's points in the unit square (generators across, N down)")
         sizes = f["sizes"]
         d.table(["pattern"] + [f"D* at N = {n}" for n in sizes],
                 [[g] + [f["star_discrepancy"][g].get(str(n), f["star_discrepancy"][g].get(n)) for n in sizes] for g in f["generators"]],
