@@ -31,7 +31,7 @@ def test_every_section_is_present_and_finite(report):
         assert heading in page, heading
     assert "missing" not in page
     md = (report / "report.md").read_text()
-    assert "Table 6" in md and "](figures/point_sets.png)" in md
+    assert "Table 6" in md and "](figures/points_fig-2-sobol.png)" in md
     for f in (report / "data").glob("*.csv"):
         rows = list(csv.DictReader(open(f)))
         assert rows, f

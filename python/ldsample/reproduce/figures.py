@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from .._api import points
@@ -24,7 +25,7 @@ def section_figures(out: Path, preset: Preset, seed: int) -> dict:
     # one legible figure per generator (panels of about 290 px), for the report's grid
     panels = []
     for label, sets in rows:
-        slug = "".join(c if c.isalnum() else "-" for c in label.lower()).strip("-")
+        slug = re.sub(r"[^a-z0-9]+", "-", label.lower()).strip("-")
         f = plot_point_sets([(label, sets)], out / "figures" / f"points_{slug}.png", star=star, panel_inches=2.6)
         panels.append({"label": label, "figure": str(f.relative_to(out))})
     return {
