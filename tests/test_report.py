@@ -249,3 +249,12 @@ def test_point_set_panels_are_legible(report):
     for p in panels:
         w, h = Image.open(report / p["figure"]).size
         assert w >= 250 and h >= 250, (p, w, h)
+
+
+def test_ranking_charts_beside_the_tables(report):
+    summary = json.loads((report / "summary.json").read_text())
+    charts = [summary["sections"]["discrepancy"]["chart"]]
+    for scene in ("scene", "zoneplate"):
+        charts += list(summary["sections"]["render"]["tables"][scene]["charts"].values())
+    assert len(charts) == 5 and all((report / c).stat().st_size > 5000 for c in charts)
+    assert "the ranking by RMSE" in (report / "index.html").read_text()

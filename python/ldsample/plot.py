@@ -147,6 +147,53 @@ def save_error_colorbar(limit: float, out: str | Path, label: str = "render - re
     return out
 
 
+def plot_ranking(rows: list[dict], key: str, out: str | Path, *, title: str = "", xlabel: str = "",
+                 paper_key: str | None = None) -> Path:
+    """A dot chart of `key` per pattern (one line of dots per spp), patterns sorted by their
+    value at the first spp; the paper's values as open circles when `paper_key` is given."""
+    plt = _pyplot()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    spps = sorted({int(r["spp"]) for r in rows})
+    patterns = list(dict.fromkeys(r["pattern"] for r in rows))
+    first = {r["pattern"]: r[key] for r in rows if int(r["spp"]) == spps[0] and r.get(key) is not None}
+    patterns.sort(key=lambda p: first.get(p, float("inf")))
+    fig, ax = plt.subplots(figsize=(6.5, 0.32 * len(patterns) + 1.2))
+    labelled: set[str] = set()
+
+    def once(text: str) -> str | None:
+        if text in labelled:
+            return None
+        labelled.add(text)
+        return text
+
+    for k, spp in enumerate(spps):
+        colour = f"C{k}"
+        for i, p in enumerate(patterns):
+            row = next((r for r in rows if r["pattern"] == p and int(r["spp"]) == spp), None)
+            if row is None:
+                continue
+            if row.get(key) is not None and row[key] > 0:  # a log axis: zeros (a paper's self-reference) are left out
+                ax.plot(row[key], i, "o", color=colour, ms=5, label=once(f"{spp} spp"))
+            if paper_key and row.get(paper_key) is not None and row[paper_key] > 0:
+                ax.plot(row[paper_key], i, "o", mfc="none", color=colour, ms=7, label=once(f"paper, {spp} spp"))
+    ax.set_yticks(range(len(patterns)))
+    ax.set_yticklabels(patterns, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.set_xlabel(xlabel, fontsize=8)
+    ax.tick_params(axis="x", labelsize=8)
+    ax.grid(axis="x", color="0.9")
+    if title:
+        ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    fig.tight_layout()
+    with atomic_target(out) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
+    return out
+
+
 def plot_convergence(results: list[dict], out: str | Path, title: str = "") -> Path:
     """Log-log RMSE against spp with 95% intervals and fitted slopes, one line per result."""
     plt = _pyplot()

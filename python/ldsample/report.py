@@ -173,6 +173,8 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
                     [[p, next(iter(v.values()))["strategy"]] + [v[s][k] if s in v else None for s in spps for k in keys]
                      for p, v in by.items()],
                     caption=f"{title} ({t['csv']}); least per column in bold", best=range(2, 2 + 3 * len(spps)))
+            if "charts" in t:
+                d.image(t["charts"]["time"], f"{title}: the ranking by time relative to Sobol", "60%")
         d.para("Why times disagree: in the paper Sobol (XOR only) and good lattice points were cheapest, GFSR and Hammersley dearest. "
                "Here every deterministic pattern is generated once and reused (strategy 'same'), so all of them cost the same, "
                "and the pseudo-random streams are within 2x; what remains is the cost of evaluating the image.", "note")
@@ -189,6 +191,8 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
                  for p, v in by.items()],
                 caption=f"Mean over {t['pixels']} x {t['pixels']} pixels of the exact star discrepancy and the L2-star discrepancy "
                         f"({t['csv']}); least per column in bold", best=range(2, 2 + 3 * len(spps)))
+        if "chart" in t:
+            d.image(t["chart"], "Table 3: the ranking by mean L2-star discrepancy", "60%")
         d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
         d.para("The paper does not say which discrepancy it computed. Its values are about 0.6 of our L2-star and far below our "
                "exact D*; by rank order L2-star matches the paper best. Sobol and GFSR lowest, rand() highest holds in both.", "note")
@@ -206,6 +210,8 @@ def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
                     [[p] + [v[s][k] if s in v else None for s in spps for k in keys] for p, v in by.items()],
                     caption=f"{title}, RMSE on the {unit} scale; reference: {t['reference'].get('method', 'exact')}; "
                             "least per column in bold", best=range(1, 1 + 3 * len(spps)))
+            if "charts" in t:
+                d.image(t["charts"]["rmse"], f"{title}: the ranking by RMSE", "60%")
             d.para(_tau_text(t.get("kendall_tau_vs_paper", {})))
         d.para("Why errors disagree: the paper measured against a jittered render at 256 samples per pixel, which is why its "
                "jittered row reads 0 at 256 spp and why that reference favours jittered sampling. Our first column uses the exact "

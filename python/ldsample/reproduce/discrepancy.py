@@ -30,10 +30,15 @@ def section_discrepancy(out: Path, preset: Preset, seed: int) -> dict:
             cell["paper"] = paper[(16, 64, 256).index(spp)] if paper and spp in (16, 64, 256) else None
             rows.append(cell)
     write_csv(out / "data" / "table3_discrepancy.csv", rows)
+    from ..plot import plot_ranking
+
+    chart = plot_ranking(rows, "l2-star_mean", out / "figures" / "ranking_table3_l2star.png", paper_key="paper",
+                         title="Table 3: mean L2-star per pixel, ours (dots) and the paper's (circles)", xlabel="discrepancy")
     agreement = {}
     for spp in preset.spp:
         both = [r for r in rows if r["spp"] == spp and r["paper"] is not None]
         if len(both) >= 3:
             agreement[spp] = {m: kendall_tau([r["paper"] for r in both], [r[f"{m}_mean"] for r in both])
                               for m in ("star", "l2-star")}
-    return {"csv": "data/table3_discrepancy.csv", "pixels": preset.pixels, "rows": rows, "kendall_tau_vs_paper": agreement}
+    return {"csv": "data/table3_discrepancy.csv", "pixels": preset.pixels, "rows": rows, "kendall_tau_vs_paper": agreement,
+            "chart": str(chart.relative_to(out))}

@@ -13,7 +13,7 @@ from .protocol import RENDER_ROWS, Preset
 def section_render(out: Path, preset: Preset, seed: int) -> dict:
     """Tables 1, 2, 4, 5: render time and RMS error of every generator on both images, against
     the exact (zone plate) or converged (scene) reference and against the paper's jittered-256."""
-    from ..plot import error_scale, save_error_colorbar, save_error_image, save_image
+    from ..plot import error_scale, plot_ranking, save_error_colorbar, save_error_image, save_image
     from ..rendering import reference, render, rmse
 
     size = preset.image
@@ -55,6 +55,15 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
         name = {"scene": ("table1_scene_times_table4_scene_rmse", "Tables 1 and 4"),
                 "zoneplate": ("table2_zoneplate_times_table5_zoneplate_rmse", "Tables 2 and 5")}[scene]
         write_csv(out / "data" / f"{name[0]}.csv", rows)
+        numbers = {"scene": (1, 4), "zoneplate": (2, 5)}[scene]
+        charts = {
+            "rmse": str(plot_ranking(rows, "rmse", out / "figures" / f"ranking_{scene}_rmse.png", paper_key="paper_rmse",
+                                     title=f"Table {numbers[1]}: RMSE, ours (dots) and the paper's (circles)",
+                                     xlabel="RMSE").relative_to(out)),
+            "time": str(plot_ranking(rows, "time_vs_sobol", out / "figures" / f"ranking_{scene}_time.png",
+                                     paper_key="paper_time_vs_sobol", xlabel="render time relative to Sobol",
+                                     title=f"Table {numbers[0]}: time vs Sobol, ours (dots) and the paper's (circles)").relative_to(out)),
+        }
         tau = {}
         for spp in preset.spp:
             both = [r for r in rows if r["spp"] == spp and r["paper_rmse"] is not None and r["paper_rmse"] > 0]
@@ -63,5 +72,5 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                             "rmse_vs_jittered256": kendall_tau([r["paper_rmse"] for r in both], [r["rmse_vs_jittered256"] for r in both])}
         result["tables"][scene] = {"csv": f"data/{name[0]}.csv", "paper": name[1], "reference": info, "rows": rows,
                                    "kendall_tau_vs_paper": tau, "error_scale": limit, "error_colorbar": bar,
-                                   "grid": grid, "grid_spp": preset.spp[0]}
+                                   "grid": grid, "grid_spp": preset.spp[0], "charts": charts}
     return result
