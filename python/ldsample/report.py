@@ -34,10 +34,39 @@ def _fmt(v: Any, digits: int = 4) -> str:
 class Doc:
     """Builds the HTML and the Markdown side by side."""
 
-    def __init__(self, out: Path):
+    def __init__(self, out: Path, self_contained: bool = False):
         self.out = out
+        self.self_contained = self_contained
         self.h: list[str] = []
         self.m: list[str] = []
+
+    # PNGs above this many bytes are embedded compressed, linked to the full-size file
+    EMBED_LIMIT = 48_000
+
+    def _src(self, p: Path) -> tuple[str, bool]:
+        """The image as a data URI, and whether it was compressed (then the page links the
+        full file beside it). Renders and error maps (images/) compress losslessly, so pixels
+        stay exact; plots (figures/) as lossy WebP at quality 80."""
+        raw = p.read_bytes()
+        if self.self_contained or len(raw) <= self.EMBED_LIMIT:
+            return "data:image/png;base64," + base64.b64encode(raw).decode(), False
+        import io
+
+        from PIL import Image
+
+        buf = io.BytesIO()
+        with Image.open(p) as im:
+            lossless = p.parent.name == "images"
+            im.save(buf, format="WEBP", lossless=lossless, quality=80 if not lossless else 100, method=4)
+        data = buf.getvalue()
+        if len(data) >= len(raw):
+            return "data:image/png;base64," + base64.b64encode(raw).decode(), False
+        return "data:image/webp;base64," + base64.b64encode(data).decode(), True
+
+    def _img(self, rel: str, alt: str, style: str) -> str:
+        src, compressed = self._src(self.out / rel)
+        tag = f'<img src="{src}" alt="{html.escape(alt)}" style="{style}">'
+        return f'<a href="{html.escape(rel)}">{tag}</a>' if compressed else tag
 
     def heading(self, text: str, level: int = 2) -> None:
         self.h.append(f"<h{level}>{html.escape(text)}</h{level}>")
@@ -53,9 +82,7 @@ class Doc:
         if not p.exists():
             self.para(f"(figure {rel} missing)", "warn")
             return
-        data = base64.b64encode(p.read_bytes()).decode()
-        self.h.append(f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" style="max-width:{width}">'
-                      f"<figcaption>{html.escape(alt)}</figcaption></figure>")
+        self.h.append(f'<figure>{self._img(rel, alt, f"max-width:{width}")}<figcaption>{html.escape(alt)}</figcaption></figure>')
         self.m.append(f"\n![{alt}]({rel})\n")
 
     def image_grid(self, cells: list[tuple[str, str]], columns: int) -> None:
@@ -67,9 +94,8 @@ class Doc:
             if not p.exists():
                 h.append(f"<p class='warn'>(figure {html.escape(rel)} missing)</p>")
                 continue
-            data = base64.b64encode(p.read_bytes()).decode()
-            h.append(f'<figure style="margin:0"><img src="data:image/png;base64,{data}" alt="{html.escape(alt)}" '
-                     f'style="width:100%;image-rendering:pixelated"><figcaption>{html.escape(alt)}</figcaption></figure>')
+            h.append(f'<figure style="margin:0">{self._img(rel, alt, "width:100%;image-rendering:pixelated")}'
+                     f"<figcaption>{html.escape(alt)}</figcaption></figure>")
             self.m.append(f"\n![{alt}]({rel})\n")
         h.append("</div>")
         self.h.append("".join(h))
@@ -123,9 +149,11 @@ def _tau_text(tau: dict) -> str:
     return "Kendall tau between the paper's ranking and ours (1 = same order): " + "; ".join(parts) + "."
 
 
-def write_report(out: Path, summary: dict, suffix: str = "") -> Path:
-    """Writes `index{suffix}.html` and `report{suffix}.md` into `out`, each atomically."""
-    d = Doc(out)
+def write_report(out: Path, summary: dict, suffix: str = "", self_contained: bool = False) -> Path:
+    """Writes `index{suffix}.html` and `report{suffix}.md` into `out`, each atomically. Large
+    images are embedded compressed and linked to their full-size files beside the page, unless
+    `self_contained` (then every image is embedded as it is)."""
+    d = Doc(out, self_contained=self_contained)
     sec = summary.get("sections", {})
     m = summary.get("machine", {})
     d.heading("ldsample reproduce: the 1997 study of low-discrepancy pixel sampling, re-measured", 1)

@@ -89,14 +89,16 @@ def _read_summary(path: Path) -> dict | None:
 
 
 def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] | None = None,
-        log: Callable[[str], None] = print, resume: bool = False, progress: bool = True) -> Path:
+        log: Callable[[str], None] = print, resume: bool = False, progress: bool = True,
+        self_contained: bool = False) -> Path:
     """Runs the sections into `out`, writes `summary.json`, `index.html` and `report.md`, and
     returns the folder. `resume` reuses sections finished earlier with the same package version
     and parameters (a corrupt or foreign cache entry, or a deleted output file, is reported
     and recomputed). `only` merges its sections into an existing report of the same version,
     preset and seed. Every file is written atomically; a run that fails or is interrupted
     never replaces a complete report: its partial report goes beside it
-    (`index.partial.html`). Ctrl-C stops after writing a valid partial report, then re-raises."""
+    (`index.partial.html`). Ctrl-C stops after writing a valid partial report, then re-raises.
+    `self_contained` embeds every image as it is (else large ones are compressed and linked)."""
     if preset not in PRESETS:
         raise ValueError(f"unknown preset '{preset}'; allowed: {', '.join(PRESETS)}")
     if not str(out).strip():
@@ -111,7 +113,7 @@ def run(out: str | Path, preset: str = "quick", seed: int = 1, only: list[str] |
     cache.mkdir(exist_ok=True)
     lock = _lock(out)
     try:
-        return _run_locked(out, cache, preset, seed, only, chosen, log, resume, progress)
+        return _run_locked(out, cache, preset, seed, only, chosen, log, resume, progress, self_contained)
     finally:
         lock.close()
 
@@ -133,7 +135,7 @@ def _lock(out: Path):
 
 
 def _run_locked(out: Path, cache: Path, preset: str, seed: int, only: list[str] | None, chosen: list[str],
-                log: Callable[[str], None], resume: bool, progress: bool) -> Path:
+                log: Callable[[str], None], resume: bool, progress: bool, self_contained: bool = False) -> Path:
     from .._io import write_text_atomic
     from ..report import write_report
 
@@ -204,5 +206,5 @@ def _run_locked(out: Path, cache: Path, preset: str, seed: int, only: list[str] 
         if keep_old:
             log(f"the complete report in {out} is kept; this run's partial report is {out / 'index.partial.html'}")
         write_text_atomic(out / f"summary{suffix}.json", json.dumps(summary, indent=2, default=float))
-        write_report(out, summary, suffix)
+        write_report(out, summary, suffix, self_contained=self_contained)
     return out
