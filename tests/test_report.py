@@ -261,9 +261,8 @@ def test_ranking_charts_beside_the_tables(report):
 
 
 def test_large_images_are_compressed_and_linked(report, tmp_path, monkeypatch):
-    """The --full report was a 5.8 MB page: large images are now embedded as WebP (lossless for
-    renders and error maps, so pixels stay exact) and link their full-size files;
-    self_contained=True embeds every PNG as it is."""
+    """The --full report was a 5.8 MB page: large images are now embedded as WebP previews and
+    link their full-size PNGs; self_contained=True embeds every PNG as it is."""
     import base64
     import io
 
@@ -275,16 +274,16 @@ def test_large_images_are_compressed_and_linked(report, tmp_path, monkeypatch):
     from ldsample import report as report_module
 
     summary = json.loads((report / "summary.json").read_text())
-    monkeypatch.setattr(report_module.Doc, "EMBED_LIMIT", 3000)  # the tiny preset's renders are small
+    monkeypatch.setattr(report_module.Doc, "EMBED_LIMIT", 400)  # the tiny preset's renders are small
     write_report(report, summary, suffix=".compressed")
     page = (report / "index.compressed.html").read_text()
     assert "data:image/webp" in page and '<a href="images/' in page and '<a href="figures/' in page
     write_report(report, summary, suffix=".selfcontained", self_contained=True)
     full = (report / "index.selfcontained.html").read_text()
     assert "data:image/webp" not in full and len(full) > len(page)
-    # a lossless embed decodes to exactly the PNG's pixels
+    # the preview shows the linked PNG (small images: same size, close in value)
     m = re.search(r'<a href="(images/[^"]+\.png)"><img src="data:image/webp;base64,([^"]+)"', page)
-    assert m, "no linked lossless image"
-    webp = np.asarray(Image.open(io.BytesIO(base64.b64decode(m.group(2)))).convert("RGBA"))
-    png = np.asarray(Image.open(report / m.group(1)).convert("RGBA"))
-    assert np.array_equal(webp, png)
+    assert m, "no linked preview"
+    webp = np.asarray(Image.open(io.BytesIO(base64.b64decode(m.group(2)))).convert("RGB"), dtype=float)
+    png = np.asarray(Image.open(report / m.group(1)).convert("RGB"), dtype=float)
+    assert webp.shape == png.shape and np.abs(webp - png).mean() < 8

@@ -43,10 +43,14 @@ class Doc:
     # PNGs above this many bytes are embedded compressed, linked to the full-size file
     EMBED_LIMIT = 48_000
 
+    # renders and error maps are previewed at most this many pixels on a side
+    PREVIEW_SIDE = 256
+
     def _src(self, p: Path) -> tuple[str, bool]:
         """The image as a data URI, and whether it was compressed (then the page links the
-        full file beside it). Renders and error maps (images/) compress losslessly, so pixels
-        stay exact; plots (figures/) as lossy WebP at quality 80."""
+        full-size PNG beside it, for exact pixel values). Large images are embedded as WebP at
+        quality 80; renders and error maps (images/) above 256 px a side as a nearest-neighbour
+        preview, so the page stays small at any image size."""
         raw = p.read_bytes()
         if self.self_contained or len(raw) <= self.EMBED_LIMIT:
             return "data:image/png;base64," + base64.b64encode(raw).decode(), False
@@ -56,8 +60,10 @@ class Doc:
 
         buf = io.BytesIO()
         with Image.open(p) as im:
-            lossless = p.parent.name == "images"
-            im.save(buf, format="WEBP", lossless=lossless, quality=80 if not lossless else 100, method=4)
+            if p.parent.name == "images" and max(im.size) > self.PREVIEW_SIDE:
+                k = max(im.size) / self.PREVIEW_SIDE
+                im = im.resize((max(1, round(im.size[0] / k)), max(1, round(im.size[1] / k))), Image.Resampling.NEAREST)
+            im.save(buf, format="WEBP", quality=80, method=4)
         data = buf.getvalue()
         if len(data) >= len(raw):
             return "data:image/png;base64," + base64.b64encode(raw).decode(), False
@@ -282,7 +288,7 @@ def write_report(out: Path, summary: dict, suffix: str = "", self_contained: boo
                "gains little for streams; it gains most where a point set would be rebuilt per pixel. K = 1 repeats one pattern "
                "and shows its structure in the error; K = 16 or more removes it.", "note")
         if "table6_error_scale" in L:
-            d.image("images/zoneplate_gfsr_table_error_scale.png",
+            d.image("figures/zoneplate_gfsr_table_error_scale.png",
                     f"one colour scale for the three maps, +-{L['table6_error_scale']:.3g}", "32%")
         for k in (1, 16, 256):
             d.image(f"images/zoneplate_gfsr_table{k}_error.png", f"GFSR lookup table, K = {k}: signed error", "32%")

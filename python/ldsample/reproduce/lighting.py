@@ -55,7 +55,7 @@ def section_lighting(out: Path, preset: Preset, seed: int) -> dict:
     limit = error_scale([e[2] for e in table_errors])  # one colour scale for the three K
     for k, err, _ in table_errors:
         save_error_image(err, out / "images" / f"zoneplate_gfsr_table{k}_error.png", limit=limit)
-    save_error_colorbar(limit, out / "images" / "zoneplate_gfsr_table_error_scale.png")
+    save_error_colorbar(limit, out / "figures" / "zoneplate_gfsr_table_error_scale.png")
     write_csv(out / "data" / "table6_lookup.csv", t6)
     # soft shadows: pixel position and light sample (4 dimensions) through the pixel sampler
     ssize = max(16, preset.image // 2)

@@ -44,7 +44,7 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
         limit = error_scale([e[2] for e in errors])
         for f, err, _, _ in errors:
             save_error_image(err, out / f, limit=limit)
-        bar = f"images/{scene}_error_scale.png"
+        bar = f"figures/{scene}_error_scale.png"
         save_error_colorbar(limit, out / bar)
         grid = [{"pattern": lab, "image": f.replace("_error.png", ".png"), "error": f} for f, _, _, lab in errors]
         # each time relative to Sobol at the same spp, so that the two machines compare
