@@ -93,17 +93,48 @@ def points(
     start: int = 0,
     **params: Any,
 ) -> np.ndarray:
-    """The first n points of generator `name` in [0, 1)^d as an (n, d) array (with `start`:
-    rows start..start+n, so a long sequence can be generated in chunks).
+    """The first n points of generator `name` in [0, 1)^d as an (n, d) array.
 
-    `scramble` names a randomization (see `ldsample.catalogue()`); the default ``"none"`` is
-    the sequence as defined (the engine classes such as `ldsample.Sobol` default to SciPy's
-    ``scramble=True`` instead: README, Conventions). `seed` makes it reproducible on every
-    platform and thread count; extra keyword arguments are the
-    generator's parameters (e.g. ``bits=64`` for Sobol, ``radius=0.05`` for Poisson disk).
-    For point sets (hammersley, jittered, n-rooks, poisson-disk) n is the set size N, unless
-    ``size=N`` is given (then rows start..start+n of the N-point set).
+    Parameters
+    ----------
+    name : str
+        A generator of ``ldsample.catalogue()`` (``sobol``, ``halton``, ``lattice``, ...).
+    n : int
+        Rows to return. For point sets (hammersley, jittered, n-rooks, poisson-disk) n is
+        also the set size N, unless ``size=N`` is given.
+    d : int
+        Dimensions, 1 up to the generator's ``max_dim``.
+    scramble : str
+        A randomization the generator lists; the default ``"none"`` is the sequence as
+        defined (the engine classes such as `ldsample.Sobol` default to SciPy's
+        ``scramble=True`` instead: README, Conventions).
+    seed : int, numpy.random.Generator, numpy.random.SeedSequence or None
+        Makes the randomization reproducible on every platform and thread count; None
+        draws fresh entropy.
+    dtype : float64, float32, uint32 or uint64
+        Integer dtypes give the digital constructions' words.
+    workers : int or None
+        Threads (None or -1: all cores); the result does not depend on it.
+    start : int
+        First row: rows start..start+n, so a long sequence can be generated in chunks.
+    **params
+        The generator's parameters (``bits=64`` for Sobol, ``radius=0.05`` for Poisson
+        disk, ``strength=2`` for n-rooks...; ``ldsample list`` prints them).
 
+    Returns
+    -------
+    numpy.ndarray, shape (n, d)
+
+    Raises
+    ------
+    ValueError
+        An unknown name, randomization or parameter, a size outside what the generator
+        allows, or an output above the memory limit; the message says what is allowed.
+    TypeError
+        A name, seed or dtype of the wrong type.
+
+    Examples
+    --------
     >>> import ldsample
     >>> ldsample.points("sobol", 4, 2)
     array([[0.  , 0.  ],
