@@ -3,6 +3,7 @@
 import csv
 import functools
 import http.server
+import html as html_module
 import json
 import math
 import os
@@ -287,3 +288,24 @@ def test_large_images_are_compressed_and_linked(report, tmp_path, monkeypatch):
     webp = np.asarray(Image.open(io.BytesIO(base64.b64decode(m.group(2)))).convert("RGB"), dtype=float)
     png = np.asarray(Image.open(report / m.group(1)).convert("RGB"), dtype=float)
     assert webp.shape == png.shape and np.abs(webp - png).mean() < 8
+
+
+def test_the_comparison_viewer_flips_between_two_renders(report, tmp_path):
+    """The page's viewer: `#viewer-selftest` presses 'f' on the first viewer; the canvas must
+    then show image B (the second select), having shown A before, with no console errors."""
+    browser = _chromium()
+    if browser is None:
+        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
+            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
+        pytest.skip("no chromium on this machine")
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
+             "--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000"]
+    r = subprocess.run([browser, *flags, "--dump-dom", (report / "index.html").as_uri() + "#viewer-selftest"],
+                       capture_output=True, text=True, timeout=120)
+    m = re.search(r'<body[^>]*data-viewer="([^"]+)"', r.stdout)
+    assert m, r.stderr[-2000:]
+    before, after, b = html_module.unescape(m.group(1)).split(">")
+    assert before.endswith("-0") and after == b and after != before
+    assert not [ln for ln in r.stderr.splitlines() if "Uncaught" in ln]
+    page = (report / "index.html").read_text()
+    assert page.count('class="viewer"') == 2  # one per scene

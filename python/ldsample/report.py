@@ -31,6 +31,51 @@ def _fmt(v: Any, digits: int = 4) -> str:
     return str(v)
 
 
+# The comparison viewer: plain script, no network. Each .viewer draws image A (or B) of its
+# grid on a canvas with nearest-neighbour scaling; flip toggles A/B, slide shows A left of the
+# slider and B right of it; zoom and pan by keys, wheel and drag; the readout gives the RGB
+# of A and B under the pointer. `#viewer-selftest` in the URL exercises it for the browser test.
+VIEWER_JS = """<script>
+function ldsViewer(v){
+  var c=v.querySelector('canvas'),x=c.getContext('2d'),sa=v.querySelector('.va'),sb=v.querySelector('.vb'),
+      sl=v.querySelector('.vs'),rd=v.querySelector('.vread'),st={z:1,px:0,py:0,showB:false};
+  function img(s){return document.getElementById(s.value);}
+  function mode(){return v.querySelector('input[type=radio]:checked').value;}
+  function draw(){
+    var a=img(sa),b=img(sb);if(!a||!b)return;
+    var w=a.naturalWidth,h=a.naturalHeight,k=Math.min(c.width/w,c.height/h)*st.z;
+    x.imageSmoothingEnabled=false;x.clearRect(0,0,c.width,c.height);
+    function put(im,clip){x.save();if(clip){x.beginPath();x.rect(clip[0],0,clip[1],c.height);x.clip();}
+      x.drawImage(im,st.px,st.py,w*k,h*k);x.restore();}
+    if(mode()==='slide'){var s=c.width*sl.value/100;put(a,[0,s]);put(b,[s,c.width-s]);
+      x.fillStyle='#000';x.fillRect(s-0.5,0,1,c.height);v.dataset.shown=sa.value+'|'+sb.value;}
+    else{var im=st.showB?b:a;put(im,null);v.dataset.shown=im.id;}
+    st.k=k;
+  }
+  function pix(im,ix,iy){var t=document.createElement('canvas');t.width=1;t.height=1;var g=t.getContext('2d');
+    g.drawImage(im,ix,iy,1,1,0,0,1,1);try{return Array.prototype.slice.call(g.getImageData(0,0,1,1).data,0,3).join(',');}catch(e){return '?';}}
+  c.addEventListener('mousemove',function(e){var r=c.getBoundingClientRect(),ix=Math.floor((e.clientX-r.left-st.px)/st.k),
+    iy=Math.floor((e.clientY-r.top-st.py)/st.k);if(st.drag){st.px+=e.movementX;st.py+=e.movementY;draw();}
+    rd.textContent='pixel ('+ix+', '+iy+'): A '+pix(img(sa),ix,iy)+'  B '+pix(img(sb),ix,iy);});
+  c.addEventListener('mousedown',function(){st.drag=true;});window.addEventListener('mouseup',function(){st.drag=false;});
+  c.addEventListener('wheel',function(e){e.preventDefault();st.z*=e.deltaY<0?1.25:0.8;draw();});
+  v.addEventListener('keydown',function(e){var k=e.key;
+    if(k==='f'||k===' '){st.showB=!st.showB;}else if(k==='+'||k==='='){st.z*=1.25;}else if(k==='-'){st.z*=0.8;}
+    else if(k==='ArrowLeft'){st.px+=20;}else if(k==='ArrowRight'){st.px-=20;}else if(k==='ArrowUp'){st.py+=20;}
+    else if(k==='ArrowDown'){st.py-=20;}else if(k==='0'){st.z=1;st.px=0;st.py=0;}else{return;}e.preventDefault();draw();});
+  [sa,sb,sl].forEach(function(el){el.addEventListener('input',draw);el.addEventListener('change',draw);});
+  v.querySelectorAll('input[type=radio]').forEach(function(el){el.addEventListener('change',draw);});
+  v.flip=function(){st.showB=!st.showB;draw();};draw();
+}
+window.addEventListener('load',function(){
+  var vs=document.querySelectorAll('.viewer');vs.forEach(ldsViewer);
+  if(location.hash==='#viewer-selftest'&&vs.length){var v=vs[0],before=v.dataset.shown;
+    v.dispatchEvent(new KeyboardEvent('keydown',{key:'f'}));
+    document.body.setAttribute('data-viewer',before+'>'+v.dataset.shown+'>'+v.querySelector('.vb').value);}
+});
+</script>"""
+
+
 class Doc:
     """Builds the HTML and the Markdown side by side."""
 
@@ -69,9 +114,10 @@ class Doc:
             return "data:image/png;base64," + base64.b64encode(raw).decode(), False
         return "data:image/webp;base64," + base64.b64encode(data).decode(), True
 
-    def _img(self, rel: str, alt: str, style: str) -> str:
+    def _img(self, rel: str, alt: str, style: str, ident: str = "") -> str:
         src, compressed = self._src(self.out / rel)
-        tag = f'<img src="{src}" alt="{html.escape(alt)}" style="{style}">'
+        attr = f' id="{ident}"' if ident else ""
+        tag = f'<img{attr} src="{src}" alt="{html.escape(alt)}" style="{style}">'
         return f'<a href="{html.escape(rel)}">{tag}</a>' if compressed else tag
 
     def heading(self, text: str, level: int = 2) -> None:
@@ -91,19 +137,34 @@ class Doc:
         self.h.append(f'<figure>{self._img(rel, alt, f"max-width:{width}")}<figcaption>{html.escape(alt)}</figcaption></figure>')
         self.m.append(f"\n![{alt}]({rel})\n")
 
-    def image_grid(self, cells: list[tuple[str, str]], columns: int) -> None:
+    def image_grid(self, cells: list[tuple[str, str]], columns: int, viewer: str = "") -> None:
         """Images side by side, `columns` per row, scaled with nearest-neighbour sampling so
-        that pixels stay pixels (renders and error maps compare cell by cell)."""
+        that pixels stay pixels (renders and error maps compare cell by cell). With `viewer`
+        (a name), a comparison viewer above the grid flips or slides between any two of them."""
         h = [f'<div style="display:grid;grid-template-columns:repeat({columns},1fr);gap:6px;align-items:start">']
-        for rel, alt in cells:
+        options = []
+        for k, (rel, alt) in enumerate(cells):
             p = self.out / rel
             if not p.exists():
                 h.append(f"<p class='warn'>(figure {html.escape(rel)} missing)</p>")
                 continue
-            h.append(f'<figure style="margin:0">{self._img(rel, alt, "width:100%;image-rendering:pixelated")}'
+            ident = f"{viewer}-{k}" if viewer else ""
+            options.append((ident, alt))
+            h.append(f'<figure style="margin:0">{self._img(rel, alt, "width:100%;image-rendering:pixelated", ident)}'
                      f"<figcaption>{html.escape(alt)}</figcaption></figure>")
             self.m.append(f"\n![{alt}]({rel})\n")
         h.append("</div>")
+        if viewer and len(options) >= 2:
+            opts = "".join(f'<option value="{i}">{html.escape(a)}</option>' for i, a in options)
+            self.h.append(
+                f'<div class="viewer" data-viewer="{viewer}" tabindex="0">'
+                f'<select class="va">{opts}</select> <select class="vb">{opts.replace(f"value={chr(34)}{options[1][0]}{chr(34)}", f"value={chr(34)}{options[1][0]}{chr(34)} selected", 1)}</select> '
+                '<label><input type="radio" name="m-' + viewer + '" value="flip" checked> flip</label> '
+                '<label><input type="radio" name="m-' + viewer + '" value="slide"> slide</label> '
+                '<input class="vs" type="range" min="0" max="100" value="50"> '
+                '<span class="vread"></span><br><canvas width="512" height="512"></canvas>'
+                '<div class="meta">Keys: f or space flips A/B, + and - zoom, arrows pan, 0 resets; drag pans, the wheel zooms; '
+                'the readout gives the pixel under the pointer (A and B).</div></div>')
         self.h.append("".join(h))
 
     def table(self, header: list[str], rows: Iterable[list[Any]], caption: str = "", best: Iterable[int] = ()) -> None:
@@ -134,7 +195,7 @@ class Doc:
                "th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}caption{text-align:left;font-style:italic;padding:4px 0}"
                "figure{margin:1em 0}figcaption{font-size:12px;color:#555}.note{background:#fff8e1;padding:6px 10px;border-left:4px solid #f0b400}"
                ".warn{color:#a00}.meta{color:#555;font-size:13px}")
-        check = ("<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
+        check = (VIEWER_JS + "<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
                  "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)ok++;}"
                  "document.body.setAttribute('data-images',ok+'/'+im.length);});</script>")
         return (f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
@@ -259,7 +320,7 @@ def write_report(out: Path, summary: dict, suffix: str = "", self_contained: boo
                    f"all on one colour scale, +-{t['error_scale']:.3g} (three times the median RMSE of this grid).")
             d.image(t["error_colorbar"], "colour scale of the error maps below", "32%")
             cells = [c for cell in t["grid"] for c in ((cell["image"], cell["pattern"]), (cell["error"], f"{cell['pattern']}: error"))]
-            d.image_grid(cells, 6)
+            d.image_grid(cells, 6, viewer=f"viewer-{scene}")
 
     if "lighting" in sec:
         L = sec["lighting"]
