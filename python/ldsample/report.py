@@ -108,7 +108,9 @@ class Doc:
             if p.parent.name == "images" and max(im.size) > self.PREVIEW_SIDE:
                 k = max(im.size) / self.PREVIEW_SIDE
                 im = im.resize((max(1, round(im.size[0] / k)), max(1, round(im.size[1] / k))), Image.Resampling.NEAREST)
-            im.save(buf, format="WEBP", quality=80, method=4)
+            # small images keep exact pixels (lossless costs little there); large ones lossy
+            small = im.size[0] * im.size[1] <= 128 * 128
+            im.save(buf, format="WEBP", lossless=small, quality=80, method=4)
         data = buf.getvalue()
         if len(data) >= len(raw):
             return "data:image/png;base64," + base64.b64encode(raw).decode(), False
