@@ -227,6 +227,12 @@ def test_error_maps_share_one_visible_scale(report):
         assert 0 < t["error_scale"] < 0.25
         assert (report / t["error_colorbar"]).stat().st_size > 500
         assert len(t["grid"]) >= 5 and all((report / c["error"]).exists() and (report / c["image"]).exists() for c in t["grid"])
+        # every panel zooms on the same crop: equal sizes, smaller than the render
+        from PIL import Image
+
+        sizes = {Image.open(report / c["zoom"]).size for c in t["grid"]}
+        full = Image.open(report / t["grid"][0]["image"]).size
+        assert len(sizes) == 1 and all(a < b for a, b in zip(next(iter(sizes)), full))
     html_text = (report / "index.html").read_text()
     assert "image-rendering:pixelated" in html_text and "one colour scale" in html_text
 

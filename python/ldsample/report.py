@@ -321,7 +321,12 @@ def write_report(out: Path, summary: dict, suffix: str = "", self_contained: boo
             d.para(f"{scene}, {t['grid_spp']} spp: every sampler's render and its signed error (blue below, red above), "
                    f"all on one colour scale, +-{t['error_scale']:.3g} (three times the median RMSE of this grid).")
             d.image(t["error_colorbar"], "colour scale of the error maps below", "32%")
-            cells = [c for cell in t["grid"] for c in ((cell["image"], cell["pattern"]), (cell["error"], f"{cell['pattern']}: error"))]
+            if "zoom" in t:
+                zx, zy, zw, zh = t["zoom"]
+                d.para(f"Each row: the render, its error, and a zoom on the same crop in every panel (x from {zx:.0%} and y from "
+                       f"{zy:.0%} of the image, {zw:.0%} x {zh:.0%}), all scaled with nearest-neighbour sampling.", "meta")
+            cells = [c for cell in t["grid"] for c in ((cell["image"], cell["pattern"]), (cell["error"], f"{cell['pattern']}: error"))
+                     + (((cell["zoom"], f"{cell['pattern']}: zoom"),) if "zoom" in cell else ())]
             d.image_grid(cells, 6, viewer=f"viewer-{scene}")
 
     if "lighting" in sec:

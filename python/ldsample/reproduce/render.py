@@ -10,6 +10,20 @@ from .paper import PAPER_RMSE, PAPER_TIMES
 from .protocol import RENDER_ROWS, Preset
 
 
+# The zoom crop of each scene, as fractions (x, y, width, height) of the image: the zone
+# plate's corner, where its rings alias, and the scene's band of edges below the horizon.
+ZOOM = {"zoneplate": (0.75, 0.75, 0.25, 0.25), "scene": (0.35, 0.5, 0.3, 0.3)}
+
+
+def zoom(img, scene: str):
+    """The scene's zoom crop of an image (at least 4 x 4 pixels)."""
+    h, w = img.shape[:2]
+    fx, fy, fw, fh = ZOOM[scene]
+    cw, ch = max(4, round(w * fw)), max(4, round(h * fh))
+    x0, y0 = min(w - cw, round(w * fx)), min(h - ch, round(h * fy))
+    return img[y0:y0 + ch, x0:x0 + cw]
+
+
 def section_render(out: Path, preset: Preset, seed: int) -> dict:
     """Tables 1, 2, 4, 5: render time and RMS error of every generator on both images, against
     the exact (zone plate) or converged (scene) reference and against the paper's jittered-256."""
@@ -32,6 +46,7 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                 if spp == preset.spp[0]:
                     slug = name + ("-" + scr if scr != "none" else "") + "-" + strategy
                     save_image(img, out / "images" / f"{scene}_{slug}_{spp}spp.png")
+                    save_image(zoom(img, scene), out / "images" / f"{scene}_{slug}_{spp}spp_zoom.png")
                     errors.append((f"images/{scene}_{slug}_{spp}spp_error.png", img - ref, rmse(img, ref), label))
                 k = (16, 64, 256).index(spp) if spp in (16, 64, 256) else None
                 rows.append({
@@ -46,7 +61,8 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
             save_error_image(err, out / f, limit=limit)
         bar = f"figures/{scene}_error_scale.png"
         save_error_colorbar(limit, out / bar)
-        grid = [{"pattern": lab, "image": f.replace("_error.png", ".png"), "error": f} for f, _, _, lab in errors]
+        grid = [{"pattern": lab, "image": f.replace("_error.png", ".png"), "error": f, "zoom": f.replace("_error.png", "_zoom.png")}
+                for f, _, _, lab in errors]
         # each time relative to Sobol at the same spp, so that the two machines compare
         for r in rows:
             sob = next(x for x in rows if x["pattern"] == "Sobol" and x["spp"] == r["spp"])
@@ -72,5 +88,5 @@ def section_render(out: Path, preset: Preset, seed: int) -> dict:
                             "rmse_vs_jittered256": kendall_tau([r["paper_rmse"] for r in both], [r["rmse_vs_jittered256"] for r in both])}
         result["tables"][scene] = {"csv": f"data/{name[0]}.csv", "paper": name[1], "reference": info, "rows": rows,
                                    "kendall_tau_vs_paper": tau, "error_scale": limit, "error_colorbar": bar,
-                                   "grid": grid, "grid_spp": preset.spp[0], "charts": charts}
+                                   "grid": grid, "grid_spp": preset.spp[0], "charts": charts, "zoom": ZOOM[scene]}
     return result
