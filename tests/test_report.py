@@ -10,6 +10,7 @@ import os
 import re
 import shutil
 import subprocess
+from pathlib import Path
 import threading
 
 import pytest
@@ -315,3 +316,36 @@ def test_the_comparison_viewer_flips_between_two_renders(report, tmp_path):
     assert not [ln for ln in r.stderr.splitlines() if "Uncaught" in ln]
     page = (report / "index.html").read_text()
     assert page.count('class="viewer"') == 2  # one per scene
+
+
+def test_each_section_is_screenshotted_for_review(report, tmp_path):
+    """One screenshot per section (cropped from a full-page capture at the offsets the page
+    reports), saved to $LDSAMPLE_SCREENSHOTS (or the test's folder) for a person to look at."""
+    import numpy as np
+    from PIL import Image
+
+    browser = _chromium()
+    if browser is None:
+        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
+            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
+        pytest.skip("no chromium on this machine")
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
+             "--window-size=1280,1000", "--hide-scrollbars", "--virtual-time-budget=8000"]
+    url = (report / "index.html").as_uri()
+    dom = subprocess.run([browser, *flags, "--dump-dom", url], capture_output=True, text=True, timeout=120).stdout
+    m = re.search(r'data-sections="([^"]+)"', dom)
+    assert m, dom[-500:]
+    tops = [(k, int(v)) for k, v in (x.split(":") for x in m.group(1).split(","))]
+    height = min(tops[-1][1] + 3000, 30000)
+    shot = tmp_path / "page.png"
+    subprocess.run([browser, *flags[:-2], f"--window-size=1280,{height}", "--hide-scrollbars", "--virtual-time-budget=8000",
+                    f"--screenshot={shot}", url], capture_output=True, text=True, timeout=180)
+    page = Image.open(shot)
+    dest = Path(os.environ.get("LDSAMPLE_SCREENSHOTS", tmp_path / "sections"))
+    dest.mkdir(parents=True, exist_ok=True)
+    ends = [t for _, t in tops[1:]] + [page.size[1]]
+    for (ident, top), end in zip(tops, ends):
+        crop = page.crop((0, top, 1280, min(end, top + 2400)))
+        crop.save(dest / f"report-{ident}.png")
+        assert len(np.unique(np.asarray(crop.convert("L")))) > 10, f"section {ident} looks blank"
+    assert len(list(dest.glob("report-s*.png"))) == len(tops) >= 6

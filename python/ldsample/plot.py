@@ -181,6 +181,9 @@ def plot_ranking(rows: list[dict], key: str, out: str | Path, *, title: str = ""
     ax.set_yticklabels(patterns, fontsize=8)
     ax.invert_yaxis()
     ax.set_xscale("log")
+    from matplotlib.ticker import NullFormatter
+
+    ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels collide on short decades
     ax.set_xlabel(xlabel, fontsize=8)
     ax.tick_params(axis="x", labelsize=8)
     ax.grid(axis="x", color="0.9")

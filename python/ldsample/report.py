@@ -123,7 +123,10 @@ class Doc:
         return f'<a href="{html.escape(rel)}">{tag}</a>' if compressed else tag
 
     def heading(self, text: str, level: int = 2) -> None:
-        self.h.append(f"<h{level}>{html.escape(text)}</h{level}>")
+        # sections get an id (s1, s2, ...: the number they start with) to link and screenshot
+        num = text.split(".", 1)[0]
+        ident = f' id="s{num}"' if level == 2 and num.isdigit() else ""
+        self.h.append(f"<h{level}{ident}>{html.escape(text)}</h{level}>")
         self.m.append(f"\n{'#' * level} {text}\n")
 
     def para(self, text: str, cls: str = "") -> None:
@@ -199,7 +202,10 @@ class Doc:
                ".warn{color:#a00}.meta{color:#555;font-size:13px}")
         check = (VIEWER_JS + "<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
                  "for(var i=0;i<im.length;i++){if(im[i].complete&&im[i].naturalWidth>0)ok++;}"
-                 "document.body.setAttribute('data-images',ok+'/'+im.length);});</script>")
+                 "document.body.setAttribute('data-images',ok+'/'+im.length);"
+                 "var hs=document.querySelectorAll('h2[id]'),a=[];for(var j=0;j<hs.length;j++){"
+                 "a.push(hs[j].id+':'+Math.round(hs[j].getBoundingClientRect().top+window.scrollY));}"
+                 "document.body.setAttribute('data-sections',a.join(','));});</script>")
         return (f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
                 f"<style>{css}</style></head><body>{''.join(self.h)}{check}</body></html>")
 
