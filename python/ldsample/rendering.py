@@ -52,15 +52,54 @@ def render(
     progress: Any = False,
     **params: Any,
 ) -> tuple[np.ndarray, dict[str, Any]]:
-    """Renders `scene` ("zoneplate" or "scene") at `size` (an int or (width, height)) with
-    `spp` samples per pixel from generator `sampler`, spread over the pixels by `strategy`:
-    ``same`` (one pattern in every pixel), ``shift`` (per-pixel Cranley-Patterson shift),
-    ``scramble`` (per-pixel seed for the randomization `scramble`), ``global`` (one sequence
-    over the image plane) or ``stream`` (pixel p takes rows p*spp.. of one sequence, as a
-    pseudo-random generator is used) or ``table`` (the paper's lookup tables: `tables` = K
-    precomputed patterns, pixel p uses pattern hash(p) mod K, `table_xor` adds a per-pixel XOR
-    scramble). Returns the image (height, width) in [0, 1] and timing stats. ``progress=True``
-    shows a bar on stderr (a callable f(done, total) receives the counts instead)."""
+    """Renders a test image with a sampler and reports its timing.
+
+    Parameters
+    ----------
+    scene : str
+        ``zoneplate``, ``scene`` or ``light`` (``ldsample.rendering.SCENES``).
+    sampler : str
+        A generator name (``ldsample.catalogue()``).
+    spp : int
+        Samples per pixel.
+    size : int or (int, int)
+        Width and height in pixels (an int: square).
+    strategy : str
+        How pixels get their samples: ``same`` (one pattern in every pixel), ``shift``
+        (per-pixel Cranley-Patterson shift), ``scramble`` (per-pixel seed for the
+        randomization `scramble`), ``global`` (one sequence over the image plane),
+        ``stream`` (pixel p takes rows p*spp.. of one sequence, as a pseudo-random generator
+        is used) or ``table`` (the paper's lookup tables: `tables` = K precomputed
+        patterns, pixel p uses pattern hash(p) mod K, `table_xor` adds a per-pixel XOR).
+    scramble, seed : str, int
+        The sampler's randomization and its seed.
+    workers : int or None
+        Threads (None or -1: all cores); the image does not depend on it.
+    time_sampling : bool
+        Also time the sampling alone (``ns_per_sample`` in the stats).
+    progress : bool or callable
+        True shows a bar on stderr; a callable f(done, total) receives the counts.
+    **params
+        The sampler's parameters.
+
+    Returns
+    -------
+    image : numpy.ndarray, shape (height, width), values in [0, 1]
+    stats : dict
+        Render and sampling seconds, samples, threads and the options used.
+
+    Raises
+    ------
+    ValueError
+        An unknown scene, sampler, strategy or parameter, or a size out of range.
+
+    Examples
+    --------
+    >>> import ldsample
+    >>> img, stats = ldsample.render("zoneplate", "sobol", 4, size=32, strategy="scramble", scramble="owen", seed=1)
+    >>> img.shape, stats["samples"]
+    ((32, 32), 4096)
+    """
     _check_scene(scene)
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy '{strategy}'; allowed: {', '.join(STRATEGIES)}")

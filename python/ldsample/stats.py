@@ -54,10 +54,37 @@ def pixel_discrepancy(
 
 
 def periodogram(x: Any, size: int = 128, *, workers: int | None = None, progress: Any = False) -> np.ndarray:
-    """The periodogram ``P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N`` for integer k in [-size/2, size/2)^2, exact.
-    Row index k1 + size/2 (k1 along x), column k2 + size/2. Pass a list of point sets to
-    average their periodograms. ``progress=True`` shows a bar on stderr for a long call (a
-    callable f(done, total) receives the counts instead)."""
+    """The periodogram ``P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / N`` of 2D points, exact.
+
+    Parameters
+    ----------
+    x : array_like, shape (n, 2), or a list of such arrays
+        The points; a list averages the periodograms of its sets.
+    size : int
+        K, even, 2..2048: integer frequencies k in [-K/2, K/2)^2.
+    workers : int or None
+        Threads (None or -1: all cores); the result does not depend on it.
+    progress : bool or callable
+        True shows a bar on stderr for a long call; a callable f(done, total) receives the
+        counts instead.
+
+    Returns
+    -------
+    numpy.ndarray, shape (K, K)
+        Row k1 + K/2 (k1 along x), column k2 + K/2.
+
+    Raises
+    ------
+    ValueError
+        Points that are not (n, 2) in [0, 1], or a size out of range.
+
+    Examples
+    --------
+    >>> import ldsample
+    >>> p = ldsample.periodogram(ldsample.points("random", 256, 2, seed=1), 16)
+    >>> p.shape, round(float(p[8, 8]), 6)   # P(0) = N
+    ((16, 16), 256.0)
+    """
     if isinstance(x, (list, tuple)) and len(x) and np.ndim(x[0]) == 2:
         return np.mean([periodogram(s, size, workers=workers, progress=progress) for s in x], axis=0)
     a = as_points(x)
