@@ -60,10 +60,49 @@ class Warp:
         self.__doc__ = doc
 
     def __call__(self, u: Any, *params: Any, workers: int | None = None) -> np.ndarray:
+        """Maps points of the unit square onto the warp's domain.
+
+        Parameters
+        ----------
+        u : array_like, shape (n, 2) or (2,)
+            Points in [0, 1]^2; a 1-D array is one point.
+        *params : array_like
+            The domain: ``cone(u, cos_max)``, ``triangle(u, a, b, c)``,
+            ``spherical_triangle(u, a, b, c)``, ``spherical_rectangle(u, corner, ex, ey, o)``,
+            ``spherical_polygon(u, v0, v1, v2, ...)``; none for the disk, sphere and
+            hemispheres.
+        workers : int or None
+            Threads (None or -1: all cores); the result does not depend on it.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, out_dim) or (out_dim,)
+
+        Raises
+        ------
+        ValueError
+            Points outside the square, non-finite values, or a degenerate domain (zero
+            vertex, collinear triangle); the message names it.
+
+        Examples
+        --------
+        >>> import ldsample
+        >>> ldsample.warps.concentric_disk([0.5, 0.5])
+        array([0., 0.])
+        """
         a, single = _rows(u, 2, "u")
         return _one(_core.warp(self.name, a, _params(self.name, params), False, workers), single)
 
     def inverse(self, p: Any, *params: Any, workers: int | None = None) -> np.ndarray:
+        """Maps points of the domain back to the unit square (the same `params`).
+
+        Examples
+        --------
+        >>> import numpy as np, ldsample
+        >>> s = ldsample.warps.uniform_sphere
+        >>> bool(np.allclose(s.inverse(s([0.3, 0.7])), [0.3, 0.7]))
+        True
+        """
         a, single = _rows(p, self.out_dim, "p")
         return _one(_core.warp(self.name, a, _params(self.name, params), True, workers), single)
 
