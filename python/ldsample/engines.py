@@ -76,10 +76,29 @@ class Engine:
 class Sobol(Engine):
     """Sobol sequence, Joe-Kuo direction numbers (up to 21201 dims), Gray-code order.
 
-    scramble: True (SciPy's LMS + digital shift), False, or one of "none", "digital-shift",
-    "owen" (Burley 2020 hash-based nested scrambling), "lms". `bits` is 32 or 64;
-    `shuffle=True` adds Burley's nested index shuffle.
+    Parameters
+    ----------
+    d : int
+        Dimensions, 1..21201.
+    scramble : bool or str
+        True (SciPy's LMS + digital shift), False, or one of "none", "digital-shift",
+        "owen" (Burley 2020 hash-based nested scrambling), "lms".
+    bits : int
+        Word size, 32 or 64: the sequence has 2^bits points.
+    shuffle : bool
+        Burley's nested index shuffle (seeded).
+    seed : int or None
+        The randomization's seed; None draws fresh entropy (kept, so the engine stays one
+        stream).
 
+    Raises
+    ------
+    ValueError
+        d out of range, bits other than 32 or 64, an unknown randomization; drawing past
+        2^bits points.
+
+    Examples
+    --------
     >>> from ldsample import Sobol
     >>> Sobol(2, scramble=False).random_base2(2)
     array([[0.  , 0.  ],
@@ -133,9 +152,23 @@ class Sobol(Engine):
 class Halton(Engine):
     """Halton sequence in prime bases 2, 3, 5, ... (up to 100000 dims).
 
-    scramble: True (random digit permutations, as SciPy), False, or one of "none",
-    "digit-permutation", "owen", "cranley-patterson".
+    Parameters
+    ----------
+    d : int
+        Dimensions, 1..100000.
+    scramble : bool or str
+        True (random digit permutations, as SciPy), False, or one of "none",
+        "digit-permutation", "owen", "cranley-patterson".
+    seed : int or None
+        The randomization's seed; None draws fresh entropy.
 
+    Raises
+    ------
+    ValueError
+        d out of range or an unknown randomization.
+
+    Examples
+    --------
     >>> from ldsample import Halton
     >>> Halton(2, scramble=False).random(3)
     array([[0.        , 0.        ],
