@@ -85,8 +85,9 @@ class Doc:
         self.h: list[str] = []
         self.m: list[str] = []
 
-    # PNGs above this many bytes are embedded compressed, linked to the full-size file
-    EMBED_LIMIT = 48_000
+    # PNGs above this many bytes are embedded compressed, linked to the full-size file (16 KB:
+    # with this limit the --full report measured 2.09 MB, against 23.1 MB self-contained)
+    EMBED_LIMIT = 16_000
 
     # renders and error maps are previewed at most this many pixels on a side
     PREVIEW_SIDE = 256
@@ -109,7 +110,7 @@ class Doc:
                 k = max(im.size) / self.PREVIEW_SIDE
                 im = im.resize((max(1, round(im.size[0] / k)), max(1, round(im.size[1] / k))), Image.Resampling.NEAREST)
             # small images keep exact pixels (lossless costs little there); large ones lossy
-            small = im.size[0] * im.size[1] <= 128 * 128
+            small = im.size[0] * im.size[1] <= 64 * 64
             im.save(buf, format="WEBP", lossless=small, quality=80, method=4)
         data = buf.getvalue()
         if len(data) >= len(raw):
