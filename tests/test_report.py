@@ -94,12 +94,18 @@ def _chromium():
     return None
 
 
-def test_report_loads_in_a_real_browser(report, tmp_path):
+def _browser() -> str:
+    """The chromium to drive, or a skip (a failure where CI promised one)."""
     browser = _chromium()
     if browser is None:
         if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
             pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
         pytest.skip("no chromium on this machine")
+    return browser
+
+
+def test_report_loads_in_a_real_browser(report, tmp_path):
+    browser = _browser()
     handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(report))
     handler.log_message = lambda *a, **k: None
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
@@ -300,11 +306,7 @@ def test_large_images_are_compressed_and_linked(report, tmp_path, monkeypatch):
 def test_the_comparison_viewer_flips_between_two_renders(report, tmp_path):
     """The page's viewer: `#viewer-selftest` presses 'f' on the first viewer; the canvas must
     then show image B (the second select), having shown A before, with no console errors."""
-    browser = _chromium()
-    if browser is None:
-        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
-            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
-        pytest.skip("no chromium on this machine")
+    browser = _browser()
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
              "--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000"]
     r = subprocess.run([browser, *flags, "--dump-dom", (report / "index.html").as_uri() + "#viewer-selftest"],
@@ -324,11 +326,7 @@ def test_each_section_is_screenshotted_for_review(report, tmp_path):
     import numpy as np
     from PIL import Image
 
-    browser = _chromium()
-    if browser is None:
-        if os.environ.get("LDSAMPLE_REQUIRE_BROWSER"):
-            pytest.fail("chromium is required here (.ci/run installs Debian's chromium)")
-        pytest.skip("no chromium on this machine")
+    browser = _browser()
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}",
              "--window-size=1280,1000", "--hide-scrollbars", "--virtual-time-budget=8000"]
     url = (report / "index.html").as_uri()

@@ -243,12 +243,8 @@ def discrepancy(sample: Any, *, iterative: bool = False, method: str = "CD", wor
 def update_discrepancy(x_new: Any, sample: Any, initial_disc: float) -> float:
     """The centered discrepancy after appending `x_new` to `sample`, from the value of `sample`
     computed with ``iterative=True``, in O(n d) (SciPy's `qmc.update_discrepancy`)."""
-    sample = np.asarray(sample, dtype=np.float64, order="C")
+    sample = _check_sample(sample)
     x_new = np.asarray(x_new, dtype=np.float64, order="C")
-    if not sample.ndim == 2:
-        raise ValueError("Sample is not a 2D array")
-    if (sample.max() > 1.0) or (sample.min() < 0.0):
-        raise ValueError("Sample is not in unit hypercube")
     if not x_new.ndim == 1:
         raise ValueError("x_new is not a 1D array")
     if not (np.all(x_new >= 0) and np.all(x_new <= 1)):
@@ -257,7 +253,7 @@ def update_discrepancy(x_new: Any, sample: Any, initial_disc: float) -> float:
         raise ValueError("x_new and sample must be broadcastable")
     m = sample.shape[0] + 1
     a_new, a = np.abs(x_new - 0.5), np.abs(sample - 0.5)
-    first = np.prod(1.0 + 0.5 * a_new - 0.5 * a_new**2)
+    first = _centered_first_sum(x_new[None, :])
     cross = np.prod(1.0 + 0.5 * a_new + 0.5 * a - 0.5 * np.abs(x_new - sample), axis=1).sum()
     own = np.prod(1.0 + a_new)
     return float(initial_disc - 2.0 / m * first + (2.0 * cross + own) / m**2)
