@@ -95,6 +95,18 @@ impl Add for DD {
     }
 }
 
+impl DD {
+    /// a + b with one two-sum ("sloppy" addition, Hida, Li & Bailey's QD): the error is about
+    /// 1e-32 of the larger operand rather than of the sum, which is all a long sum of terms of
+    /// one size needs, at half the cost of `+`.
+    #[inline(always)]
+    pub fn add_fast(self, o: DD) -> DD {
+        let (s, e) = two_sum(self.hi, o.hi);
+        let (h, l) = quick_two_sum(s, e + (self.lo + o.lo));
+        DD { hi: h, lo: l }
+    }
+}
+
 impl Add<f64> for DD {
     type Output = DD;
     #[inline(always)]

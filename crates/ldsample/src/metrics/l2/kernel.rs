@@ -66,6 +66,7 @@ impl L2Kind {
     }
 
     /// The kernel K(u, v) of one coordinate: the definition the other forms are tested against.
+    #[inline(always)]
     pub(crate) fn k(self, u: f64, v: f64) -> DD {
         let delta = DD::diff(u, v).abs();
         match self {
@@ -123,6 +124,53 @@ impl L2Kind {
             L2Kind::Symmetric => [DD::new(2.0) - uu.scale(2.0 * s), DD::new(2.0 * s), z, z],
         }
     }
+    /// Terms in the separated form of `query` and `insert`.
+    pub(crate) const fn rank(self) -> usize {
+        match self {
+            L2Kind::Star => 1,
+            L2Kind::Centered | L2Kind::Symmetric => 2,
+            L2Kind::Wraparound | L2Kind::Mixture => 3,
+        }
+    }
+
+    /// A(u) in K(u, v) = sum_t A_t(u) B_t(v), the separated kernel of the divide-and-conquer
+    /// sums: for v <= u (`le`) or v > u, with the fewest terms (`rank`), so that only the order
+    /// of the two points, not the values of both, decides the form.
+    #[inline(always)]
+    pub(crate) fn query(self, u: f64, le: bool) -> [DD; 3] {
+        let s = if le { -1.0 } else { 1.0 }; // -|u - v| = s u + ... (the u part of it)
+        let uu = DD::new(u);
+        let a = DD::diff(u, 0.5).abs();
+        let z = DD::ZERO;
+        match self {
+            L2Kind::Star => [if le { DD::diff(1.0, u) } else { DD::ONE }, z, z],
+            // 1 + a_u/2 + a_v/2 - |u - v|/2
+            L2Kind::Centered => [DD::ONE + a.scale(0.5) + uu.scale(0.5 * s), DD::ONE, z],
+            // 2 - 2|u - v|
+            L2Kind::Symmetric => [DD::new(2.0) + uu.scale(2.0 * s), DD::ONE, z],
+            // 3/2 - |u - v| + u^2 - 2uv + v^2
+            L2Kind::Wraparound => [DD::new(1.5) + uu * s + DD::prod(u, u), DD::ONE, uu.scale(-2.0)],
+            // 15/8 - a_u/4 - a_v/4 - 3|u - v|/4 + (u^2 - 2uv + v^2)/2
+            L2Kind::Mixture => [DD::new(1.875) - a.scale(0.25) + uu * (0.75 * s) + DD::prod(u, u).scale(0.5), DD::ONE, -uu],
+        }
+    }
+
+    /// B(v) in K(u, v) = sum_t A_t(u) B_t(v) (see `query`).
+    #[inline(always)]
+    pub(crate) fn insert(self, v: f64, le: bool) -> [DD; 3] {
+        let s = if le { 1.0 } else { -1.0 }; // -|u - v| = s v + ... (the v part of it)
+        let vv = DD::new(v);
+        let a = DD::diff(v, 0.5).abs();
+        let z = DD::ZERO;
+        match self {
+            L2Kind::Star => [if le { DD::ONE } else { DD::diff(1.0, v) }, z, z],
+            L2Kind::Centered => [DD::ONE, (a + vv * s).scale(0.5), z],
+            L2Kind::Symmetric => [DD::ONE, vv.scale(2.0 * s), z],
+            L2Kind::Wraparound => [DD::ONE, vv * s + DD::prod(v, v), vv],
+            L2Kind::Mixture => [DD::ONE, vv * (0.75 * s) - a.scale(0.25) + DD::prod(v, v).scale(0.5), vv],
+        }
+    }
+
     /// Whether the double-double sums of d-fold products may leave the double range: c0 = b^d
     /// or a product of d kernel values (at most `k_max`, `g_max`) beyond 1e+-250.
     pub(crate) fn range_risk(self, d: usize) -> bool {
@@ -135,6 +183,17 @@ impl L2Kind {
         };
         let worst = b.log10().abs().max(g_max.log10().abs()).max(k_max.log10().abs());
         d as f64 * worst > 250.0
+    }
+
+    /// The kind whose `lane_form` is `k`.
+    pub(crate) const fn from_lane_form(k: u8) -> L2Kind {
+        match k {
+            0 => L2Kind::Star,
+            1 => L2Kind::Centered,
+            2 => L2Kind::Wraparound,
+            3 => L2Kind::Mixture,
+            _ => L2Kind::Symmetric,
+        }
     }
 
     /// The index of the lane-parallel form of the kernel in `direct` (tested equal to `k`).

@@ -15,9 +15,12 @@
 //! pair sum costs O(N log N): with the points sorted by x, K in each coordinate is a polynomial
 //! in the other point's moments (1, u, u^2, a) whose coefficients depend on the order, so a
 //! Fenwick tree over y-ranks of moment products gives each point's sum over its predecessors.
-//! Other d use the direct O(N^2 d) sum (`l2_direct`), in parallel, rows summed in a fixed order.
+//! In d >= 3 the divide-and-conquer sum (`divide`) costs O(N log^(d-1) N); where that is slower
+//! (small N, larger d: `divide::faster`) the direct O(N^2 d) sum (`direct`) runs, in parallel,
+//! rows summed in a fixed order.
 
 pub(crate) mod direct;
+pub(crate) mod divide;
 pub mod kernel;
 
 pub use kernel::L2Kind;
@@ -37,12 +40,13 @@ pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
     let pairs = match (d, kind) {
         (2, L2Kind::Star) if n >= 32 => pair_sum_star_2d(x),
         (2, _) if n >= 32 => pair_sum_2d(x, kind),
+        _ if divide::faster(n, d, kind) => divide::pair_sum(x, d, kind),
         _ => {
             let n = x.len() / d;
             let work = n as u128 * n as u128 * d as u128 / 2;
             if work > 400_000_000_000 {
                 return Err(Error::too_large(format!(
-                    "L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms (the fast O(n log n) path is for d = 2)"
+                    "L2 discrepancy of n = {n} points in d = {d}: the pair sum has {work} terms, above 4e11 (the O(n log^(d-1) n) path is faster only for d <= 5 or so)"
                 )));
             }
             crate::metrics::l2::direct::pair_sum(x, d, kind)
