@@ -113,8 +113,10 @@ def test_count_form_bound_and_extreme():
     x = ldsample.points("hammersley", 64, 2)
     dstar = ldsample.discrepancy(x)
     assert ldsample.discrepancy(x, normalized=False) == pytest.approx(64 * dstar)
-    lb = ldsample.discrepancy(x, "star-bound", detail=True, seed=1)
-    assert lb["exact"] is False and lb["value"] <= dstar + 1e-15
+    r = ldsample.discrepancy(x, "star-ta", detail=True, seed=1)
+    assert r["lower"] <= dstar + 1e-15 <= r["upper"] + 2e-15 and r["gap"] == r["upper"] - r["lower"]
+    # the bracket closed on this small set, so the value is exact
+    assert r["exact"] and r["value"] == pytest.approx(dstar, abs=1e-15)
     ext = ldsample.discrepancy(x, "extreme")
     assert dstar <= ext <= 4 * dstar
     x5 = ldsample.points("sobol", 128, 4, scramble="owen", seed=2)
@@ -139,9 +141,38 @@ def test_same_result_for_any_thread_count():
         (np.zeros((4, 2)), {"method": "star", "squared": True}, "L2 methods"),
         (np.zeros((4, 2)), {"method": "centered", "normalized": False}, "count form"),
         (np.zeros((4, 3)), {"method": "extreme"}, "d = 2"),
-        (np.full((20000, 5), 0.5), {"method": "star"}, "star-bound"),
+        (np.full((20000, 5), 0.5), {"method": "star"}, "star-ta"),
+        (np.zeros((4, 2)), {"method": "star-ta", "budget": 0}, "budget"),
+        (np.zeros((4, 2)), {"method": "star-ta", "trials": 0}, "trials"),
+        (np.zeros((4, 2)), {"method": "centered", "budget": 1.0}, "apply to method 'star-ta'"),
+        (np.zeros((4, 2)), {"method": "star", "iterative": True}, "L2 discrepancies"),
     ],
 )
 def test_bad_input(x, kwargs, needle):
     with pytest.raises(ValueError, match=needle):
         ldsample.discrepancy(x, **kwargs)
+
+
+def test_scipy_names_are_aliases():
+    x = ldsample.points("sobol", 256, 3, scramble="owen", seed=3)
+    for alias, ours in (("CD", "centered"), ("WD", "wraparound"), ("MD", "mixture"), ("L2-star", "l2-star")):
+        assert ldsample.discrepancy(x, alias) == ldsample.discrepancy(x, ours)
+    assert ldsample.discrepancy(x, "star-bound", detail=True)["method"] == "star-ta"
+
+
+def test_star_ta_brackets_where_exact_is_out_of_reach():
+    # 7D: no exact value; the interval is certified and its gap reported
+    x = ldsample.points("sobol", 512, 7, scramble="owen", seed=1)
+    r = ldsample.discrepancy(x, "star-ta", detail=True, iterations=4000, trials=2, budget=4.0)
+    assert 0 < r["lower"] <= r["upper"] <= 1 and r["gap"] >= 0
+    # the reported box attains the lower bound
+    c = np.array(r["box"]["corner"])
+    inside = np.all(x <= c, axis=1) if r["box"]["closed"] else np.all(x < c, axis=1)
+    local = inside.mean() - c.prod()
+    assert (local if r["box"]["closed"] else -local) == pytest.approx(r["lower"], abs=1e-15)
+    # and on sets where the exact value is known, the interval holds it
+    for d, n in ((3, 200), (4, 100)):
+        y = ldsample.points("halton", n, d)
+        exact = ldsample.discrepancy(y)
+        r = ldsample.discrepancy(y, "star-ta", detail=True, iterations=20000, trials=4)
+        assert r["lower"] >= 0.99 * exact and r["lower"] <= exact + 1e-15 <= r["upper"] + 2e-15

@@ -16,7 +16,7 @@ def test_one_point_in_many_dimensions_is_refused_at_once(d):
     guard prices the (N + 1)^(d - 2) sweeps: one point is computed up to d = 27 and
     refused above."""
     t = time.perf_counter()
-    with pytest.raises(ValueError, match="star-bound"):
+    with pytest.raises(ValueError, match="star-ta"):
         ldsample.discrepancy(np.full((1, d), 0.5))
     assert time.perf_counter() - t < 5
 
@@ -25,7 +25,7 @@ def test_the_cli_survives_a_point_in_3000_dimensions():
     r = subprocess.run([sys.executable, "-m", "ldsample.cli", "discrepancy", "-"], input=" ".join(["0.5"] * 3000),
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2, r.stderr
-    assert "star-bound" in r.stderr and "Traceback" not in r.stderr
+    assert "star-ta" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_gfsr_with_dependent_columns_is_refused():

@@ -14,6 +14,7 @@ import pytest
 scipy = pytest.importorskip("scipy")
 from scipy.stats import qmc  # noqa: E402
 
+import ldsample  # noqa: E402
 import ldsample.scipy as lq  # noqa: E402
 
 SUITE = Path(scipy.__file__).parent / "stats" / "tests" / "test_qmc.py"
@@ -68,8 +69,12 @@ def test_iterative_and_update_match_the_full_value():
     init = lq.discrepancy(x[:-1], iterative=True)
     assert init == pytest.approx(qmc.discrepancy(x[:-1], iterative=True), rel=1e-9)
     assert lq.update_discrepancy(x[-1], x[:-1], init) == pytest.approx(lq.discrepancy(x), rel=1e-12)
-    with pytest.raises(ValueError, match="iterative=True is defined for method 'CD'"):
-        lq.discrepancy(x, iterative=True, method="WD")
+    # SciPy's iterative form for every method (WD's may be negative: its constant single sum
+    # keeps the normalisation by n), and the same aliases in ldsample.discrepancy
+    for method in ("CD", "WD", "MD", "L2-star"):
+        want = qmc.discrepancy(x, iterative=True, method=method)
+        assert lq.discrepancy(x, iterative=True, method=method) == pytest.approx(want, rel=1e-9)
+        assert ldsample.discrepancy(x, method, iterative=True) == pytest.approx(want, rel=1e-9)
 
 
 @pytest.mark.parametrize("scramble", [True, False])

@@ -10,7 +10,7 @@ from typing import Sequence
 import numpy as np
 
 from ._io import atomic_target, write_text_atomic
-from .metrics import METHODS
+from .metrics import ALIASES, METHODS
 from .rendering import SCENES, STRATEGIES
 
 
@@ -217,7 +217,12 @@ def cmd_discrepancy(a: argparse.Namespace) -> None:
         kw["normalized"] = False
     if a.squared is not None:
         kw["squared"] = a.squared
-    r = discrepancy(x, a.method, **kw)
+    for k in ("budget", "iterations", "trials"):
+        if getattr(a, k) is not None:
+            kw[k] = getattr(a, k)
+    if a.iterative:
+        kw["iterative"] = True
+    r = discrepancy(x, a.method, seed=a.seed, **kw)
     print(repr(r["value"]))
     if a.detail:
         for k, v in r.items():
@@ -332,6 +337,16 @@ def _nonneg_int(text: str) -> int:
     return v
 
 
+def _pos_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
+    if not (v > 0 and v < float("inf")):
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text}")
+    return v
+
+
 def _pos_int(text: str) -> int:
     try:
         v = int(text)
@@ -395,8 +410,13 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("discrepancy", help="discrepancy of points in a file (txt, csv, npy) or '-'",
                        epilog="examples:\n  " + 'ldsample discrepancy pts.npy --method star --detail\n  ldsample points sobol -n 64 | ldsample discrepancy - --method centered', formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("file", help="points: txt, csv, npy, or '-' for stdin")
-    s.add_argument("--method", default="star", choices=list(METHODS),
-                   help="star (exact), star-bound (certified lower bound), extreme, or an L2 kind (default star)")
+    s.add_argument("--method", default="star", choices=list(METHODS) + list(ALIASES),
+                   help="star (exact), star-ta (certified interval, any d), extreme, an L2 kind, or SciPy's CD, WD, MD, L2-star (default star)")
+    s.add_argument("--budget", type=_pos_float, default=None, metavar="SECONDS", help="star-ta: seconds for the search (half per bound)")
+    s.add_argument("--iterations", type=_pos_int, default=None, help="star-ta: box evaluations per trial (default 1e5)")
+    s.add_argument("--trials", type=_pos_int, default=None, help="star-ta: independent trials (default 10)")
+    s.add_argument("--seed", type=_nonneg_int, default=0, help="star-ta: random stream (default 0)")
+    s.add_argument("--iterative", action="store_true", help="L2: SciPy's iterative form (normalised by n + 1)")
     g2 = s.add_mutually_exclusive_group()
     g2.add_argument("--normalized", action="store_true", help="D in [0, 1] (default)")
     g2.add_argument("--count", action="store_true", help="the count form N * D (star-type methods)")

@@ -21,8 +21,9 @@ from . import _core
 from ._api import check_workers
 from ._progress import reporter
 
-# the method lists come from the core: (name, "sup" or "l2")
-_ALL, PIXEL_METHODS = _core.methods()
+# the method lists come from the core: (name, "sup" or "l2"), and the other accepted names
+_ALL, PIXEL_METHODS, _ALIASES = _core.methods()
+ALIASES = dict(_ALIASES)
 STAR_METHODS = tuple(m for m, fam in _ALL if fam == "sup")
 L2_METHODS = tuple(m for m, fam in _ALL if fam == "l2")
 METHODS = tuple(m for m, _ in _ALL)
@@ -69,6 +70,9 @@ def discrepancy(
     squared: bool | None = None,
     detail: bool = False,
     iterations: int | None = None,
+    trials: int | None = None,
+    budget: float | None = None,
+    iterative: bool = False,
     seed: int = 0,
     workers: int | None = None,
     progress: Any = False,
@@ -82,20 +86,31 @@ def discrepancy(
     method : str
         ``star``: exact star discrepancy, the supremum over anchored boxes [0, t) of the
         local discrepancy (d = 1 closed form; d = 2 O(N^1.5); d >= 3 O(N^(d - 1/2))).
-        ``star-bound``: threshold accepting (Gnewuch, Wahlstrom, Winzen 2012), a certified
-        lower bound on D* for any d (``exact`` is False in the detail). ``extreme``: exact
-        unanchored-box discrepancy in 2D. ``l2-star``, ``centered``, ``wraparound``,
-        ``mixture``, ``symmetric``: L2 discrepancies, exact to about 1e-25 relative
-        (double-double sums).
+        ``star-ta``: for any d, threshold accepting (Gnewuch, Wahlstrom, Winzen 2012) for a
+        lower bound attained by a reported box, then bracketing for a certified upper bound;
+        the value is the lower bound, ``detail`` gives both (``exact`` is True when they meet).
+        ``extreme``: exact unanchored-box discrepancy in 2D. ``l2-star``, ``centered``,
+        ``wraparound``, ``mixture``, ``symmetric``: L2 discrepancies, exact to about 1e-25
+        relative (double-double sums; O(N log^(d-1) N) in d = 2..5). SciPy's names ``CD``,
+        ``WD``, ``MD``, ``L2-star`` are accepted too (and ``star-bound`` for ``star-ta``).
     normalized : bool
         False gives the count form N * D (the paper's), for the star-type methods.
     squared : bool or None
         For the L2 methods: as in ``scipy.stats.qmc.discrepancy``, L2-star is returned as a
         root and the others squared unless this chooses.
     detail : bool
-        Return a dict with the value, whether it is exact, and the extremal box.
-    iterations, seed : int
-        The threshold-accepting walk of ``star-bound``.
+        Return a dict with the value, whether it is exact, and the extremal box (``star-ta``:
+        also ``lower``, ``upper`` and ``gap``).
+    iterations, trials : int or None
+        ``star-ta``: box evaluations per trial (default 1e5, fewer when N d is large) and
+        independent trials (default 10).
+    budget : float or None
+        ``star-ta``: seconds for the search, half for each bound; the interval stays certified.
+    iterative : bool
+        L2 methods: SciPy's ``iterative`` form, normalised by n + 1 (what
+        ``update_discrepancy`` extends).
+    seed : int
+        The random stream of ``star-ta``.
     workers : int or None
         Threads (None or -1: all cores); the result does not depend on it.
     progress : bool or callable
@@ -117,32 +132,48 @@ def discrepancy(
     >>> import ldsample
     >>> ldsample.discrepancy([[0.25], [0.75]])
     0.25
+    >>> r = ldsample.discrepancy([[0.2, 0.7], [0.6, 0.1]], "star-ta", detail=True)
+    >>> r["lower"] <= r["upper"]
+    True
     """
-    if method not in METHODS:
-        raise ValueError(f"unknown discrepancy method '{method}'; allowed: {', '.join(METHODS)}")
+    if not isinstance(method, str):
+        raise ValueError(f"method must be a string; got {method!r}")
+    name = _core.canonical_method(method)  # ours, or SciPy's name: the core knows both
     a = as_points(x)
     n, d = a.shape
     w = check_workers(workers)
-    if iterations is not None and (not isinstance(iterations, int) or iterations < 1):
-        raise ValueError(f"iterations must be an integer >= 1; got {iterations!r}")
-    with reporter(progress, f"{method} discrepancy, {n} points in {d}D") as cb:
-        raw, exact, corner, closed = _core.discrepancy(a, method, iterations, int(seed), w, cb)
-    info: dict[str, Any] = {"method": method, "n": n, "d": d, "exact": exact}
-    if method in STAR_METHODS:
+    for label, v in (("iterations", iterations), ("trials", trials)):
+        if v is not None and (not isinstance(v, int) or isinstance(v, bool) or v < 1):
+            raise ValueError(f"{label} must be an integer >= 1; got {v!r}")
+    if budget is not None and (isinstance(budget, bool) or not isinstance(budget, (int, float)) or not math.isfinite(budget) or budget <= 0):
+        raise ValueError(f"budget must be a positive number of seconds; got {budget!r}")
+    if name != "star-ta" and (trials is not None or budget is not None or iterations is not None):
+        raise ValueError(f"iterations, trials and budget apply to method 'star-ta'; got method {method!r}")
+    with reporter(progress, f"{name} discrepancy, {n} points in {d}D") as cb:
+        raw, exact, corner, closed, upper = _core.discrepancy(
+            a, name, iterations, int(seed), w, cb, trials, None if budget is None else float(budget), bool(iterative))
+    info: dict[str, Any] = {"method": name, "n": n, "d": d, "exact": exact}
+    if name in STAR_METHODS:
         if squared is not None:
             raise ValueError(f"squared= applies to the L2 methods; {method} is a sup-norm discrepancy")
-        value = raw if normalized else raw * n
+        scale = 1.0 if normalized else float(n)
+        value = raw * scale
         info["normalized"] = normalized
-        if method == "extreme":
+        if name == "extreme":
             info["box"] = {"lower": corner[0::2], "upper": corner[1::2], "closed": closed}
         else:
             info["box"] = {"corner": corner, "closed": closed}
+        if upper is not None:
+            info.update(lower=value, upper=upper * scale, gap=(upper - raw) * scale)
     else:
         if not normalized:
             raise ValueError("normalized=False (the count form) applies to the star-type methods, not to L2 discrepancies")
-        sq = (method != "l2-star") if squared is None else bool(squared)
+        sq = (name != "l2-star") if squared is None else bool(squared)
+        if iterative and not sq and raw < 0:
+            raise ValueError(f"the iterative {method} value is negative ({raw}), so it has no square root; pass squared=True")
         value = raw if sq else math.sqrt(max(raw, 0.0))
         info["squared"] = sq
+        info["iterative"] = bool(iterative)
     if detail:
         info["value"] = value
         return info

@@ -319,7 +319,8 @@ def _check_workers(workers: Any) -> int | None:
     return workers
 
 
-_METHODS = {"CD": "centered", "WD": "wraparound", "MD": "mixture", "L2-star": "l2-star"}
+# SciPy's method names (its signature); the core maps them to its kinds
+_METHODS = ("CD", "WD", "MD", "L2-star")
 
 
 def _check_sample(sample: Any) -> np.ndarray:
@@ -340,14 +341,15 @@ def _centered_first_sum(sample: np.ndarray) -> float:
 def discrepancy(sample: Any, *, iterative: bool = False, method: str = "CD", workers: int = 1) -> float:
     """SciPy's `qmc.discrepancy` computed by ldsample (exact to about 1e-25 relative: double-
     double sums, all cores): CD, WD, MD squared, L2-star as its root, as SciPy returns them.
-    `iterative=True` normalises by n + 1 (the form `update_discrepancy` extends; CD).
+    `iterative=True` normalises by n + 1 (the form `update_discrepancy` extends), for every
+    method as SciPy does.
 
     Parameters
     ----------
     sample : array_like, shape (n, d)
         Points in [0, 1]^d.
     iterative : bool, default False
-        Normalise by n + 1 (CD only), as SciPy.
+        Normalise by n + 1, as SciPy.
     method : {"CD", "WD", "MD", "L2-star"}
         Centered, wrap-around, mixture (squared, as SciPy), or L2-star.
     workers : int, default 1
@@ -371,18 +373,7 @@ def discrepancy(sample: Any, *, iterative: bool = False, method: str = "CD", wor
     w = _check_workers(workers)
     if method not in _METHODS:
         raise ValueError(f"{method!r} is not a valid method. It must be one of {set(_METHODS)!r}")
-    value = float(_discrepancy(sample, _METHODS[method], workers=w))
-    if not iterative:
-        return value
-    if method != "CD":
-        raise ValueError(f"iterative=True is defined for method 'CD' (the one update_discrepancy extends); got {method!r}")
-    # CD^2 = (13/12)^d - 2 S1 / n + S2 / n^2; recover S2 and renormalise by n + 1
-    n, d = sample.shape
-    c = (13.0 / 12.0) ** d
-    s1 = _centered_first_sum(sample)
-    s2 = (value - c + 2.0 * s1 / n) * n * n
-    m = n + 1
-    return c - 2.0 * s1 / m + s2 / (m * m)
+    return float(_discrepancy(sample, method, iterative=iterative, workers=w))
 
 
 def update_discrepancy(x_new: Any, sample: Any, initial_disc: float) -> float:

@@ -220,9 +220,11 @@ fn search_gfsr(py: Python<'_>, m: usize, mode: &str, bits: Option<u32>, keep: us
         .collect())
 }
 
-/// A discrepancy by method name: (value, exact, corner or box, closed box?).
+/// A discrepancy by method name (ours or SciPy's): (value, exact, corner or box, closed box?,
+/// upper bound of star-ta).
 #[pyfunction]
-#[pyo3(signature = (x, method, iterations=None, seed=0, workers=None, progress=None))]
+#[pyo3(signature = (x, method, iterations=None, seed=0, workers=None, progress=None, trials=None, budget=None, iterative=false))]
+#[allow(clippy::too_many_arguments)]
 fn discrepancy(
     py: Python<'_>,
     x: numpy::PyReadonlyArray2<'_, f64>,
@@ -231,16 +233,26 @@ fn discrepancy(
     seed: u64,
     workers: Option<usize>,
     progress: Option<PyObject>,
-) -> PyResult<(f64, bool, Vec<f64>, Option<bool>)> {
+    trials: Option<usize>,
+    budget: Option<f64>,
+    iterative: bool,
+) -> PyResult<(f64, bool, Vec<f64>, Option<bool>, Option<f64>)> {
     ldsample::runtime::check_pool().map_err(to_py)?;
     let a = x.as_array();
     let d = a.ncols();
     let flat: Vec<f64> = a.iter().copied().collect();
     let method = method.to_string();
-    let r = watched(py, progress.as_ref(), move || with_workers(workers, || ldsample::metrics::evaluate(&flat, d, &method, iterations, seed)))
+    let o = ldsample::metrics::EvalOptions { iterations, trials, seed, budget, iterative };
+    let r = watched(py, progress.as_ref(), move || with_workers(workers, || ldsample::metrics::evaluate_with(&flat, d, &method, &o)))
         .map_err(to_py)?
         .map_err(to_py)?;
-    Ok((r.value, r.exact, r.corner, r.closed))
+    Ok((r.value, r.exact, r.corner, r.closed, r.upper))
+}
+
+/// The canonical name of a discrepancy method (SciPy's CD, WD, MD, L2-star accepted).
+#[pyfunction]
+fn canonical_method(method: &str) -> PyResult<&'static str> {
+    ldsample::metrics::canonical(method).map_err(to_py)
 }
 
 /// Per-pixel discrepancy of a generator over a width x height image; row-major values.
@@ -424,11 +436,12 @@ fn strategies() -> (Vec<&'static str>, Vec<&'static str>) {
     (ldsample::pixel::Strategy::NAMES.to_vec(), ldsample::pixel::discrepancy::PIXEL_STRATEGIES.to_vec())
 }
 
-/// Every discrepancy method with its family ("sup" or "l2"); and the per-pixel methods.
+/// Every discrepancy method with its family ("sup" or "l2"); the per-pixel methods; and the
+/// other accepted names (alias, method).
 #[pyfunction]
-fn methods() -> (Vec<(&'static str, &'static str)>, Vec<&'static str>) {
+fn methods() -> (Vec<(&'static str, &'static str)>, Vec<&'static str>, Vec<(&'static str, &'static str)>) {
     let all = ldsample::metrics::METHODS.iter().map(|&m| (m, ldsample::metrics::method_family(m).expect("listed methods have a family"))).collect();
-    (all, ldsample::pixel::discrepancy::PIXEL_METHODS.to_vec())
+    (all, ldsample::pixel::discrepancy::PIXEL_METHODS.to_vec(), ldsample::metrics::ALIASES.to_vec())
 }
 
 /// Every scene: (name, version, extra sample dimensions).
@@ -485,6 +498,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(search_lattice, m)?)?;
     m.add_function(wrap_pyfunction!(search_gfsr, m)?)?;
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical_method, m)?)?;
     m.add_function(wrap_pyfunction!(pixel_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(periodogram, m)?)?;
     m.add_function(wrap_pyfunction!(t_value, m)?)?;

@@ -32,8 +32,18 @@ use kernel::moment_values;
 
 /// The squared L2 discrepancy of n points in `[0,1]^d`.
 pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
+    l2_squared_with(x, d, kind, false)
+}
+
+/// The squared L2 discrepancy, or with `iterative` SciPy's form normalised by N + 1 (the value
+/// `scipy.stats.qmc.update_discrepancy` extends): c0 - 2 S1/(N + 1) + S2/(N + 1)^2, except that
+/// the wrap-around form keeps its constant single sum, -(4/3)^d + S2/(N + 1)^2, as SciPy's does.
+pub fn l2_squared_with(x: &[f64], d: usize, kind: L2Kind, iterative: bool) -> Result<f64> {
     let n = check_points(x, d)?;
     if kind.range_risk(d) {
+        if iterative {
+            return Err(Error::invalid(format!("iterative is not available in d = {d}, where the sums need logarithms")));
+        }
         return l2_squared_log(x, d, kind);
     }
     let single = x.chunks_exact(d).fold(DD::ZERO, |acc, p| acc + p.iter().fold(DD::ONE, |pr, &v| pr * kind.g(v)));
@@ -53,7 +63,9 @@ pub fn l2_squared(x: &[f64], d: usize, kind: L2Kind) -> Result<f64> {
         }
     };
     let nf = n as f64;
-    let d2 = kind.c0(d) - single * (2.0 / nf) + DD::ratio(1.0, nf * nf) * pairs;
+    let m = if iterative { nf + 1.0 } else { nf };
+    let m1 = if kind == L2Kind::Wraparound { nf } else { m };
+    let d2 = kind.c0(d) - single * DD::ratio(2.0, m1) + DD::ratio(1.0, m * m) * pairs;
     Ok(d2.to_f64())
 }
 

@@ -1,16 +1,18 @@
-//! Star discrepancy (anchored boxes [0, x)): exact in every dimension, and a certified lower
-//! bound by threshold accepting.
+//! Star discrepancy (anchored boxes [0, x)): exact in every dimension; in high dimensions a
+//! lower bound by threshold accepting and an upper one by bracketing, a certified interval.
 //!
 //! D*_N = sup over boxes B = [0, x) of |#(P in B)/N - vol(B)|. The supremum is attained on the
 //! critical grid ({x_k} u {1})^d: closed boxes [0, x] give the excess count/N - vol, open
 //! boxes [0, x) the deficit vol - count/N.
 
 pub mod blocked;
-pub mod bound;
 pub mod boxes;
+pub mod bracket;
 pub mod d1;
+pub(crate) mod local;
 pub mod nd;
 pub mod sweep;
+pub mod ta;
 
 pub use boxes::{StarBox, StarResult};
 pub use d1::star_1d;
@@ -131,7 +133,7 @@ pub(crate) mod tests {
             assert!((star_exact(&x, d).unwrap().value - brute_nd(&x, d)).abs() < 1e-15);
         }
         let distinct: Vec<f64> = (0..6 * 100_000u64).map(|i| ((i * 7919) % 600_007) as f64 / 600_007.0).collect();
-        assert!(star_exact(&distinct, 6).unwrap_err().message().contains("star-bound"));
+        assert!(star_exact(&distinct, 6).unwrap_err().message().contains("star-ta"));
     }
 
     /// The d >= 3 recursion without any pruning: every stop swept.
@@ -189,7 +191,7 @@ pub(crate) mod tests {
         for d in [40usize, 64, 3000, 100_000] {
             let t = std::time::Instant::now();
             let e = star_exact(&vec![0.5; d], d).unwrap_err();
-            assert!(e.message().contains("star-bound"), "{e}");
+            assert!(e.message().contains("star-ta"), "{e}");
             assert!(t.elapsed().as_secs_f64() < 5.0);
         }
         // what is affordable still runs, and is right: one point at 0.5 in d dims

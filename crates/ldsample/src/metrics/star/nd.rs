@@ -22,7 +22,7 @@ pub fn exact_star_cost(n: usize, d: usize) -> f64 {
     }
 }
 
-/// Work above which `star_exact` refuses and points to the threshold-accepting bound.
+/// Work above which `star_exact` refuses and points to `star-ta`.
 pub const MAX_EXACT_STAR_COST: f64 = 2e11;
 
 /// Exact star discrepancy of n points in `[0,1]^d`. d = 1: the closed form; d = 2: the blocked
@@ -36,7 +36,7 @@ pub fn star_exact(x: &[f64], d: usize) -> Result<StarBox> {
     let cost = exact_star_cost(n, d);
     if cost > MAX_EXACT_STAR_COST {
         return Err(Error::too_large(format!(
-            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-bound' (threshold accepting: a certified lower bound), or fewer points or dimensions"
+            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-ta' (threshold accepting and bracketing: a certified interval), or fewer points or dimensions"
         )));
     }
     match d {
