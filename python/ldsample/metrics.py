@@ -102,8 +102,9 @@ def discrepancy(
         Return a dict with the value, whether it is exact, and the extremal box (``star-ta``:
         also ``lower``, ``upper`` and ``gap``).
     iterations, trials : int or None
-        ``star-ta``: box evaluations per trial (default 1e5, fewer when N d is large) and
-        independent trials (default 10).
+        ``star-ta``: box evaluations per trial (default 1e5, Gnewuch et al.'s, up to N d = 200
+        and 2e8 / (N d trials) above, so that a default call takes seconds) and independent
+        trials (default 10).
     budget : float or None
         ``star-ta``: seconds for the search, half for each bound; the interval stays certified.
     iterative : bool

@@ -39,7 +39,8 @@ pub struct Evaluation {
 /// Settings of the methods that have them (`evaluate_with`).
 #[derive(Debug, Clone, Default)]
 pub struct EvalOptions {
-    /// `star-ta`: threshold-accepting iterations per trial (default 1e5, fewer for large N d).
+    /// `star-ta`: threshold-accepting box evaluations per trial (default 1e5 up to N d = 200,
+    /// 2e8 / (N d trials) above).
     pub iterations: Option<usize>,
     /// `star-ta`: independent trials (default 10).
     pub trials: Option<usize>,
@@ -122,13 +123,13 @@ fn star_ta(x: &[f64], d: usize, o: &EvalOptions) -> Result<Evaluation> {
     let start = Instant::now();
     let trials = o.trials.unwrap_or(star::ta::DEFAULT_TRIALS);
     let work = (n * d) as f64;
-    // the published defaults, fewer iterations where they would cost more than about 1e10
-    // operations (an iteration costs about N d)
-    let iterations = o.iterations.unwrap_or_else(|| ((1e10 / (work * trials.max(1) as f64)) as usize).clamp(1000, star::ta::DEFAULT_ITERATIONS));
+    // the published defaults up to N d = 200, fewer iterations above (an iteration costs about
+    // N d), so that a call with the defaults takes seconds
+    let iterations = o.iterations.unwrap_or_else(|| ((2e8 / (work * trials.max(1) as f64)) as usize).clamp(1000, star::ta::DEFAULT_ITERATIONS));
     let half = o.budget.map(|b| start + Duration::from_secs_f64(b / 2.0));
     let lower = star::ta::star_ta(x, d, &star::ta::TaOptions { iterations, trials, seed: o.seed, deadline: half })?;
     let end = o.budget.map(|b| start + Duration::from_secs_f64(b));
-    let max_cells = ((5e9 / work) as usize).clamp(1000, 10_000_000);
+    let max_cells = o.budget.map_or(((5e8 / work) as usize).clamp(1000, 1_000_000), |_| 50_000_000);
     let br = star::bracket::star_bracket(x, d, lower, end, max_cells)?;
     Ok(Evaluation { value: br.lower.value, exact: br.exact, corner: br.lower.corner, closed: Some(br.lower.closed), upper: Some(br.upper) })
 }
