@@ -16,7 +16,7 @@ pub mod ta;
 
 pub use boxes::{StarBox, StarResult};
 pub use d1::star_1d;
-pub use nd::{exact_star_cost, star_exact, MAX_EXACT_STAR_COST};
+pub use nd::{exact_star_cost, exact_star_limit, star_exact, MAX_EXACT_STAR_COST, MAX_EXACT_STAR_COST_SMALL};
 pub use sweep::{star_2d, star_2d_strided};
 
 #[cfg(test)]
@@ -174,6 +174,19 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn pruning_by_the_points_between_stops_is_exact() {
+        let mut g = crate::util::pcg::Pcg64::new(99, 0);
+        for trial in 0..40 {
+            let d = 3 + trial % 2;
+            let n = [50usize, 80, 120, 100][trial % 4];
+            let x: Vec<f64> = (0..n * d).map(|_| if trial % 5 == 4 { g.below(17) as f64 / 16.0 } else { g.next_f64() }).collect();
+            let inv_n = 1.0 / n as f64;
+            let want = unpruned(&x, d, inv_n, 1.0, true).max(unpruned(&x, d, inv_n, 1.0, false)).max(0.0);
+            assert_eq!(star_exact(&x, d).unwrap().value, want, "trial {trial} d={d} n={n}");
+        }
+    }
+
+    #[test]
     fn one_dimension_closed_form() {
         // n equispaced midpoints: D* = 1/(2n)
         let x: Vec<f64> = (0..10).map(|i| (i as f64 + 0.5) / 10.0).collect();
@@ -197,7 +210,11 @@ pub(crate) mod tests {
         // what is affordable still runs, and is right: one point at 0.5 in d dims
         let v = star_exact(&vec![0.5; 16], 16).unwrap().value;
         assert_eq!(v, 1.0 - 0.5f64.powi(16));
-        assert!(exact_star_cost(1, 40) > MAX_EXACT_STAR_COST);
-        assert!(exact_star_cost(4096, 3) < MAX_EXACT_STAR_COST);
+        assert!(exact_star_cost(1, 40) > exact_star_limit(1));
+        assert!(exact_star_cost(4096, 3) < exact_star_limit(4096));
+        // the literature's largest exact computations are admitted
+        for (n, d) in [(10_000usize, 3usize), (2000, 4), (300, 6)] {
+            assert!(exact_star_cost(n, d) < exact_star_limit(n), "{n} points in {d}D");
+        }
     }
 }

@@ -22,8 +22,29 @@ pub fn exact_star_cost(n: usize, d: usize) -> f64 {
     }
 }
 
-/// Work above which `star_exact` refuses and points to `star-ta`.
-pub const MAX_EXACT_STAR_COST: f64 = 2e11;
+/// Largest number of points between two stops whose change is bounded by solving their own
+/// small problem (above, by their count).
+const MAX_BETWEEN: usize = 128;
+
+/// Estimated work above which `star_exact` refuses and points to `star-ta`, for n >= 64. The
+/// estimate is the unpruned cost; the pruning between stops cuts it by a factor that grows with
+/// d (measured on Owen-scrambled Sobol: about 4 in 3D at 2^14 points, 90 in 4D at 2000, 2000 in
+/// 6D at 300, which takes 33 s here), so this admits the largest computations in the
+/// literature (Schlier 2004: 3D 10,000, 4D 2,000, 6D 300 points).
+pub const MAX_EXACT_STAR_COST: f64 = 2e14;
+
+/// The limit for fewer than 64 points, where pruning saves little and the estimate is the real
+/// cost (one point in d = 26 takes about 10 s here).
+pub const MAX_EXACT_STAR_COST_SMALL: f64 = 2e11;
+
+/// The limit on the estimated work for n points.
+pub fn exact_star_limit(n: usize) -> f64 {
+    if n >= 64 {
+        MAX_EXACT_STAR_COST
+    } else {
+        MAX_EXACT_STAR_COST_SMALL
+    }
+}
 
 /// Exact star discrepancy of n points in `[0,1]^d`. d = 1: the closed form; d = 2: the blocked
 /// sweep, O(N^1.5); d >= 3: a sweep over the last coordinate whose every stop is a weighted
@@ -33,10 +54,10 @@ pub fn star_exact(x: &[f64], d: usize) -> Result<StarBox> {
     let n = crate::metrics::points::check_points(x, d)?;
     // the bound also caps the recursion depth (d - 2 levels): with N >= 1 every level at least
     // doubles the work, so d stays below about 40 and the stack stays small
-    let cost = exact_star_cost(n, d);
-    if cost > MAX_EXACT_STAR_COST {
+    let (cost, limit) = (exact_star_cost(n, d), exact_star_limit(n));
+    if cost > limit {
         return Err(Error::too_large(format!(
-            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations (limit {MAX_EXACT_STAR_COST:.0e}); use method 'star-ta' (threshold accepting and bracketing: a certified interval), or fewer points or dimensions"
+            "exact star discrepancy of n = {n} points in d = {d} costs about {cost:.1e} operations before pruning (limit {limit:.0e}); use method 'star-ta' (threshold accepting and bracketing: a certified interval), or fewer points or dimensions"
         )));
     }
     match d {
@@ -108,7 +129,7 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     if parallel {
         crate::util::progress::expect(l as u64); // each stop: swept exactly or pruned
     }
-    let r = ((l as f64).sqrt() as usize / 4).max(1);
+    let r = ((l as f64).sqrt() as usize).max(1);
     let sample: Vec<usize> = (0..l).step_by(r).chain(std::iter::once(l - 1)).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     let mut value: Vec<Option<(f64, Vec<f64>)>> = vec![None; l];
     for (&i, v) in sample.iter().zip(run(&sample)) {
@@ -134,13 +155,34 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
     // neighbours after each batch: evaluations cluster where the maximum can still be.
     let batch = if parallel { rayon::current_num_threads().max(1) * 2 } else { 1 };
     let mut ub = vec![f64::INFINITY; l];
+    let (mut prev_of, mut next_of) = (vec![None; l], vec![None; l]);
+    // The change between stops p < q is bounded by the points between them alone: closed
+    // forward, value_q <= value_p + max(count of those points / N - w (z_q - z_p) vol) over
+    // boxes; closed backward, value_p <= value_q + max(w (z_q - z_p) vol - their count / N);
+    // the open problem the other way round. Each is a (d-1)-dimensional problem on few points.
+    let mut between: std::collections::HashMap<(usize, usize), f64> = std::collections::HashMap::new();
+    let span = |p: usize, q: usize| count(q) as usize - count(p) as usize;
+    let change = |p: usize, q: usize, forward: bool| -> f64 {
+        let (lo, hi) = (count(p) as usize, count(q) as usize);
+        let sub_closed = closed == forward;
+        let dz = stops[q].0 - stops[p].0;
+        if lo == hi {
+            // no points between: the closed excess can only lose volume, the open deficit
+            // gains at most the whole weighted step
+            return if sub_closed { 0.0 } else { w * dz };
+        }
+        weighted_max(&sub[lo * (d - 1)..hi * (d - 1)], d - 1, inv_n, w * dz, sub_closed, false).0.max(0.0)
+    };
     let (mut swept, mut pruned) = (sample.len(), 0usize);
     while !crate::util::cancel::requested() {
         let mut prev: Option<usize> = None;
         for i in 0..l {
             match &value[i] {
                 Some(_) => prev = Some(i),
-                None => ub[i] = prev.map_or(f64::INFINITY, |a| bound(a, value[a].as_ref().unwrap().0, i, true)),
+                None => {
+                    ub[i] = prev.map_or(f64::INFINITY, |a| bound(a, value[a].as_ref().unwrap().0, i, true));
+                    prev_of[i] = prev;
+                }
             }
         }
         let mut next: Option<usize> = None;
@@ -151,6 +193,36 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
                     if let Some(b) = next {
                         ub[i] = ub[i].min(bound(b, value[b].as_ref().unwrap().0, i, false));
                     }
+                    next_of[i] = next;
+                }
+            }
+        }
+        // where the cheap bounds leave a stop in play, bound the change from its neighbours by
+        // the small problem of just the points between them (cached per pair)
+        let want: Vec<(usize, usize, bool)> = (0..l)
+            .filter(|&i| value[i].is_none() && ub[i] > best.0)
+            .flat_map(|i| [prev_of[i].map(|a| (a, i, true)), next_of[i].map(|b| (i, b, false))])
+            .flatten()
+            .filter(|&(p, q, _)| !between.contains_key(&(p, q)) && span(p, q) <= MAX_BETWEEN)
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        let got: Vec<f64> = if parallel {
+            use rayon::prelude::*;
+            want.par_iter().map(|&(p, q, f)| change(p, q, f)).collect()
+        } else {
+            want.iter().map(|&(p, q, f)| change(p, q, f)).collect()
+        };
+        for (&(p, q, _), v) in want.iter().zip(got) {
+            between.insert((p, q), v);
+        }
+        for i in 0..l {
+            if value[i].is_none() && ub[i] > best.0 {
+                if let Some(&e) = prev_of[i].and_then(|a| between.get(&(a, i))) {
+                    ub[i] = ub[i].min(value[prev_of[i].unwrap()].as_ref().unwrap().0 + e);
+                }
+                if let Some(&e) = next_of[i].and_then(|b| between.get(&(i, b))) {
+                    ub[i] = ub[i].min(value[next_of[i].unwrap()].as_ref().unwrap().0 + e);
                 }
             }
         }
