@@ -96,7 +96,7 @@ def l2_rows(a, qmc) -> None:
 
 def star_rows(a) -> None:
     print("## exact star discrepancy (Owen-scrambled Sobol, seed 1)")
-    rows = [(2, [1 << k for k in range(10, a.star2_max_log2 + 1)]), (3, [1 << k for k in range(8, a.star3_max_log2 + 1)]),
+    rows = [(2, [1 << k for k in range(10, a.star2_max_log2 + 1)]), (3, sorted([1 << k for k in range(8, a.star3_max_log2 + 1)] + [10_000])),
             (4, [125, 250, 500, 1000] + ([] if a.quick else [2000])), (5, [50, 100, 200]), (6, [25, 50, 100, 300])]
     for d, sizes in rows:
         ns, ts = [], []
