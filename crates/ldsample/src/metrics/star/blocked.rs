@@ -165,6 +165,35 @@ pub(crate) fn prepare(xy: &[f64]) -> (Vec<(f64, usize)>, Vec<f64>) {
     (pts, ys)
 }
 
+/// The row indices of (x, y) pairs in x order (ties by y) and in y order.
+pub(crate) fn orders(xy: &[f64]) -> (Vec<u32>, Vec<u32>) {
+    let n = xy.len() / 2;
+    let mut by_x: Vec<u32> = (0..n as u32).collect();
+    by_x.sort_by(|&a, &b| xy[2 * a as usize].total_cmp(&xy[2 * b as usize]).then(xy[2 * a as usize + 1].total_cmp(&xy[2 * b as usize + 1])));
+    let mut by_y: Vec<u32> = (0..n as u32).collect();
+    by_y.sort_by(|&a, &b| xy[2 * a as usize + 1].total_cmp(&xy[2 * b as usize + 1]));
+    (by_x, by_y)
+}
+
+/// `prepare` for the first `rows` rows, in O(n) from the whole set's `orders`: the same
+/// points and critical y values as `prepare(&xy[..2 * rows])`.
+pub(crate) fn prepare_prefix(xy: &[f64], by_x: &[u32], by_y: &[u32], rows: usize) -> (Vec<(f64, usize)>, Vec<f64>) {
+    let mut rank = vec![0usize; rows];
+    let mut ys: Vec<f64> = Vec::with_capacity(rows + 1);
+    for &i in by_y.iter().filter(|&&i| (i as usize) < rows) {
+        let y = xy[2 * i as usize + 1];
+        if ys.last() != Some(&y) {
+            ys.push(y);
+        }
+        rank[i as usize] = ys.len() - 1;
+    }
+    if ys.last() != Some(&1.0) {
+        ys.push(1.0);
+    }
+    let pts = by_x.iter().filter(|&&i| (i as usize) < rows).map(|&i| (xy[2 * i as usize], rank[i as usize])).collect();
+    (pts, ys)
+}
+
 /// One sweep over the critical boxes [0, x] x [0, y] (closed: count/N - w x y) or
 /// [0, x) x [0, y) (open: w x y - count/N). `pts` sorted by x; `ys` any sorted set of
 /// critical y values that contains every point's y and 1. Returns the maximum and its corner.
@@ -230,5 +259,22 @@ pub(crate) fn star_2d_blocked(xy: &[f64]) -> (f64, [f64; 2], bool) {
         (o.0.max(0.0), o.1, false)
     } else {
         (c.0, c.1, true)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn prefix_preparation_equals_preparing_the_prefix() {
+        let mut g = crate::util::pcg::Pcg64::new(17, 0);
+        for trial in 0..50 {
+            let n = 1 + trial * 7;
+            let xy: Vec<f64> = (0..2 * n).map(|_| if trial % 2 == 0 { g.next_f64() } else { g.below(9) as f64 / 8.0 }).collect();
+            let (bx, by) = super::orders(&xy);
+            for rows in [0, 1, n / 3, n / 2, n] {
+                let want = super::prepare(&xy[..2 * rows]);
+                assert_eq!(super::prepare_prefix(&xy, &bx, &by, rows), want, "trial {trial} rows {rows}");
+            }
+        }
     }
 }

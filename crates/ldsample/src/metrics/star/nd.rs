@@ -102,12 +102,21 @@ fn weighted_max(x: &[f64], d: usize, inv_n: f64, w: f64, closed: bool, parallel:
         stops.push((1.0, k, k));
     }
     let sub: Vec<f64> = order.iter().flat_map(|&r| x[r * d..r * d + d - 1].iter().copied()).collect();
+    // 3D: the rows in x order and in y order, once (each stop filters them)
+    let (by_x, by_y) = if d == 3 { crate::metrics::star::blocked::orders(&sub) } else { (Vec::new(), Vec::new()) };
     let solve = |&(z, lt, le): &(f64, usize, usize)| {
         if crate::util::cancel::requested() {
             return (f64::NEG_INFINITY, vec![0.0; d]); // interrupted: the caller discards the result
         }
         let rows = if closed { le } else { lt };
-        let (v, mut c) = weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false);
+        let (v, mut c) = if d == 3 {
+            // the 2D problem of the first `rows` rows, its orders filtered from the whole set's
+            let (pts, ys) = crate::metrics::star::blocked::prepare_prefix(&sub, &by_x, &by_y, rows);
+            let (v, c) = crate::metrics::star::blocked::sweep_2d(&pts, &ys, inv_n, w * z, closed, false);
+            (v, c.to_vec())
+        } else {
+            weighted_max(&sub[..rows * (d - 1)], d - 1, inv_n, w * z, closed, false)
+        };
         if parallel {
             crate::util::progress::advance(1); // the outermost sweep reports its stops
         }
