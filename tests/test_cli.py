@@ -102,6 +102,14 @@ def test_discrepancy_and_spectrum_commands(tmp_path):
     out = run("discrepancy", str(f), "--detail").stdout.splitlines()
     assert float(out[0]) == ldsample.discrepancy(x) and "exact: True" in out
     assert float(run("discrepancy", str(f), "--count").stdout) == pytest.approx(64 * ldsample.discrepancy(x))
+    # the certified interval with a budget, SciPy's names and iterative form
+    out = run("discrepancy", str(f), "--method", "star-ta", "--budget", "2", "--trials", "2", "--detail").stdout.splitlines()
+    lower = float(next(line for line in out if line.startswith("lower:")).split()[1])
+    upper = float(next(line for line in out if line.startswith("upper:")).split()[1])
+    assert lower <= ldsample.discrepancy(x) + 1e-15 <= upper + 2e-15
+    assert float(run("discrepancy", str(f), "--method", "CD", "--iterative").stdout) == ldsample.discrepancy(x, "centered", iterative=True)
+    bad = run("discrepancy", str(f), "--method", "star-ta", "--budget", "-1", ok=False)
+    assert bad.returncode == 2 and "number > 0" in bad.stderr
     csv = tmp_path / "p.csv"
     csv.write_text(run("points", "sobol", "-n", "32", "--format", "csv").stdout)
     assert float(run("discrepancy", str(csv), "--method", "centered").stdout) > 0

@@ -90,6 +90,14 @@ pub fn star_bracket(x: &[f64], d: usize, start: StarBox, deadline: Option<Instan
     let mut heap = BinaryHeap::new();
     heap.push(Cell { ub, lo: root_lo, hi: root_hi });
     let mut cells = 1usize;
+    // progress: tenths of a second of the budget, or rounds up to the cell limit
+    let t0 = Instant::now();
+    let total = match deadline {
+        Some(t) => (t.saturating_duration_since(t0).as_secs_f64() * 10.0).ceil() as u64,
+        None => (max_cells / (2 * BATCH)).clamp(1, 1 << 20) as u64,
+    };
+    crate::util::progress::expect(total);
+    let mut reported = 0u64;
     loop {
         let top = heap.peek().map_or(f64::NEG_INFINITY, |t| t.ub);
         let out_of_time = deadline.is_some_and(|t| Instant::now() >= t) || crate::util::cancel::requested();
@@ -135,7 +143,9 @@ pub fn star_bracket(x: &[f64], d: usize, start: StarBox, deadline: Option<Instan
                 heap.push(Cell { ub, lo, hi });
             }
         }
-        crate::util::progress::advance(1);
+        let now = if deadline.is_some() { (t0.elapsed().as_secs_f64() * 10.0) as u64 } else { reported + 1 }.min(total);
+        crate::util::progress::advance(now.saturating_sub(reported));
+        reported = reported.max(now);
     }
 }
 
