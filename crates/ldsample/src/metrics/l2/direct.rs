@@ -9,7 +9,7 @@ use crate::util::dd::DD;
 use crate::util::dd::{quick_two_sum as qts, two_prod, two_sum};
 
 #[inline(always)]
-fn dd_add(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
+pub(crate) fn dd_add(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
     let (s, e) = two_sum(ah, bh);
     let (t, f) = two_sum(al, bl);
     let (s, e) = qts(s, e + t);
@@ -17,14 +17,14 @@ fn dd_add(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
 }
 
 #[inline(always)]
-fn dd_mul(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
+pub(crate) fn dd_mul(ah: f64, al: f64, bh: f64, bl: f64) -> (f64, f64) {
     let (p, e) = two_prod(ah, bh);
     qts(p, e + (ah * bl + al * bh))
 }
 
 /// |u - v| as a double-double.
 #[inline(always)]
-fn abs_diff(u: f64, v: f64) -> (f64, f64) {
+pub(crate) fn abs_diff(u: f64, v: f64) -> (f64, f64) {
     let (h, l) = two_sum(u, -v);
     // branch-free sign flip (vectorises)
     let s = 1.0f64.copysign(h);
@@ -33,7 +33,7 @@ fn abs_diff(u: f64, v: f64) -> (f64, f64) {
 
 /// Kernel K(u, v) per coordinate; `au`, `av` = |u - 1/2|, |v - 1/2| as double-doubles.
 #[inline(always)]
-fn kernel<const K: u8>(u: f64, v: f64, au: (f64, f64), av: (f64, f64)) -> (f64, f64) {
+pub(crate) fn kernel<const K: u8>(u: f64, v: f64, au: (f64, f64), av: (f64, f64)) -> (f64, f64) {
     match K {
         0 => two_sum(1.0, -u.max(v)),
         1 => {

@@ -15,7 +15,7 @@ use crate::metrics::l2::kernel::L2Kind;
 use crate::util::dd::DD;
 
 /// Problems with at most this many pairs are summed pair by pair.
-const DIRECT_PAIRS: usize = 64;
+const DIRECT_PAIRS: usize = 256;
 /// Problems with fewer items than this run on one thread.
 const PARALLEL_ITEMS: usize = 2048;
 
@@ -92,14 +92,7 @@ impl<const K: u8, const F: bool> Ctx<'_, K, F> {
         let row = |a: usize| &part.xs[a * nd..(a + 1) * nd];
         let wrow = |a: usize| &part.w[a * width..(a + 1) * width];
         if nq * (n - nq) <= DIRECT_PAIRS {
-            let mut s = DD::ZERO;
-            for a in (0..n).filter(|&a| part.query[a]) {
-                for b in (0..n).filter(|&b| !part.query[b]) {
-                    let ordered = wrow(a).iter().zip(wrow(b)).fold(DD::ZERO, |t, (u, v)| t.add_fast(*u * *v));
-                    s = s.add_fast(ordered * Self::kernel(row(a), row(b)));
-                }
-            }
-            return s;
+            return Self::direct_pairs(part, nd);
         }
         if nd == 1 {
             return self.sweep(part);
@@ -139,6 +132,70 @@ impl<const K: u8, const F: bool> Ctx<'_, K, F> {
         } else {
             run(&across_le, k + 1) + run(&across_gt, k + 1) + run(&lo, k) + run(&hi, k)
         }
+    }
+
+    /// A small problem pair by pair: the inserted points laid out by column, so that each
+    /// query's pass over them runs in vector lanes (the lane-parallel kernels of `direct`).
+    #[inline(always)]
+    fn direct_pairs(part: &Part, nd: usize) -> DD {
+        use crate::metrics::l2::direct::{abs_diff, dd_add, dd_mul, kernel};
+        const M: usize = DIRECT_PAIRS;
+        let (n, width) = (part.query.len(), part.width);
+        let ins: Vec<usize> = (0..n).filter(|&b| !part.query[b]).collect();
+        let m = ins.len();
+        debug_assert!(m <= M);
+        let mut xs = vec![0.0f64; nd * m];
+        let (mut ah, mut al) = (vec![0.0f64; nd * m], vec![0.0f64; nd * m]);
+        let (mut wh, mut wl) = (vec![0.0f64; width * m], vec![0.0f64; width * m]);
+        for (j, &b) in ins.iter().enumerate() {
+            for t in 0..nd {
+                let v = part.xs[b * nd + t];
+                let (h, l) = abs_diff(v, 0.5);
+                xs[t * m + j] = v;
+                ah[t * m + j] = h;
+                al[t * m + j] = l;
+            }
+            for t in 0..width {
+                let w = part.w[b * width + t];
+                wh[t * m + j] = w.hi;
+                wl[t * m + j] = w.lo;
+            }
+        }
+        let (mut acc_h, mut acc_l) = ([0.0f64; M], [0.0f64; M]);
+        let (mut ph, mut pl) = ([0.0f64; M], [0.0f64; M]);
+        for a in (0..n).filter(|&a| part.query[a]) {
+            // the ordered coordinates: <w_a, w_b>
+            ph[..m].fill(0.0);
+            pl[..m].fill(0.0);
+            for t in 0..width {
+                let wa = part.w[a * width + t];
+                let (bh, bl) = (&wh[t * m..(t + 1) * m], &wl[t * m..(t + 1) * m]);
+                for j in 0..m {
+                    let (h, l) = dd_mul(wa.hi, wa.lo, bh[j], bl[j]);
+                    let (h, l) = dd_add(ph[j], pl[j], h, l);
+                    ph[j] = h;
+                    pl[j] = l;
+                }
+            }
+            // times the kernel in every coordinate not yet ordered
+            for t in 0..nd {
+                let u = part.xs[a * nd + t];
+                let au = abs_diff(u, 0.5);
+                let (cx, ch, cl) = (&xs[t * m..(t + 1) * m], &ah[t * m..(t + 1) * m], &al[t * m..(t + 1) * m]);
+                for j in 0..m {
+                    let kv = kernel::<K>(u, cx[j], au, (ch[j], cl[j]));
+                    let (h, l) = dd_mul(ph[j], pl[j], kv.0, kv.1);
+                    ph[j] = h;
+                    pl[j] = l;
+                }
+            }
+            for j in 0..m {
+                let (h, l) = dd_add(acc_h[j], acc_l[j], ph[j], pl[j]);
+                acc_h[j] = h;
+                acc_l[j] = l;
+            }
+        }
+        (0..m).fold(DD::ZERO, |s, j| s + DD { hi: acc_h[j], lo: acc_l[j] })
     }
 
     /// The last coordinate: a forward sweep sums the inserted points at or below each query,
