@@ -1,5 +1,8 @@
 //! The render-like loop every sampler is measured in: W x H pixels x spp samples x 8
-//! dimensions, a distinct seed per pixel, every value summed so nothing is optimised away.
+//! dimensions, a distinct seed per pixel, every value summed so nothing is optimised away:
+//! into one accumulator per lane of a call (2, 4 or 8), as a renderer adds each dimension's
+//! contribution to its own quantity; one running sum would make every contender wait on a
+//! chain of dependent float additions (4 cycles each), which hid the samplers' own cost.
 //! Each function returns the sum; the caller times it.
 
 use ldsample::sampler::Sampler;
@@ -15,36 +18,39 @@ pub const DIMS: u32 = 8;
 /// ldsample, two dimensions at a time; the pixel state is built per (pixel, index), as a
 /// renderer's StartPixelSample does.
 pub fn ours(s: &Sampler) -> f32 {
-    let mut acc = 0.0f32;
+    let mut acc = [0.0f32; 2];
     for y in 0..W {
         for x in 0..W {
             for i in 0..SPP {
                 let px = s.pixel(x, y);
                 for d in (0..DIMS).step_by(2) {
                     let [a, b] = px.get2(i, d);
-                    acc += a + b;
+                    acc[0] += a;
+                    acc[1] += b;
                 }
             }
         }
     }
-    acc
+    acc.iter().sum()
 }
 
 /// ldsample, eight dimensions per call (the 8-wide path where the sampler has one).
 pub fn ours_wide(s: &Sampler) -> f32 {
-    let mut acc = 0.0f32;
+    let mut acc = [0.0f32; 8];
     for y in 0..W {
         for x in 0..W {
             for i in 0..SPP {
                 let px = s.pixel(x, y);
                 for d in (0..DIMS).step_by(8) {
                     let v = px.get8(i, d);
-                    acc += v.iter().sum::<f32>();
+                    for (a, x) in acc.iter_mut().zip(v) {
+                        *a += x;
+                    }
                 }
             }
         }
     }
-    acc
+    acc.iter().sum()
 }
 
 /// ldsample, one dimension per call.
@@ -69,19 +75,21 @@ fn seed(x: u32, y: u32) -> u32 {
 
 /// sobol_burley, four dimensions per call.
 pub fn burley_4d() -> f32 {
-    let mut acc = 0.0f32;
+    let mut acc = [0.0f32; 4];
     for y in 0..W {
         for x in 0..W {
             let s = seed(x, y);
             for i in 0..SPP {
                 for set in 0..DIMS / 4 {
                     let v = sobol_burley::sample_4d(i, set, s);
-                    acc += v[0] + v[1] + v[2] + v[3];
+                    for (a, x) in acc.iter_mut().zip(v) {
+                        *a += x;
+                    }
                 }
             }
         }
     }
-    acc
+    acc.iter().sum()
 }
 
 /// sobol_burley, one dimension per call.
@@ -103,19 +111,21 @@ pub fn burley_1d() -> f32 {
 /// An openqmc-rs sampler: a root per (pixel, index), one 4D domain per four dimensions.
 pub fn openqmc<T: SamplerImpl>() -> f32 {
     T::warm_cache();
-    let mut acc = 0.0f32;
+    let mut acc = [0.0f32; 4];
     for y in 0..W as i32 {
         for x in 0..W as i32 {
             for i in 0..SPP as i32 {
                 let root = openqmc::Sampler::<T>::new(x, y, 0, i);
                 for k in 0..(DIMS / 4) as i32 {
                     let v = root.new_domain(k).draw_sample_f32::<4>();
-                    acc += v[0] + v[1] + v[2] + v[3];
+                    for (a, x) in acc.iter_mut().zip(v) {
+                        *a += x;
+                    }
                 }
             }
         }
     }
-    acc
+    acc.iter().sum()
 }
 
 /// Every contender: (name, peer it is judged against or "", the loop).
@@ -159,6 +169,14 @@ pub fn contenders() -> Vec<(&'static str, Box<dyn Fn() -> f32>)> {
     out.push(("ldsample pmj02, 8 dims/call", Box::new(move || ours_wide(&s))));
     let s = mk("pmj02bn", None);
     out.push(("ldsample pmj02bn, 8 dims/call", Box::new(move || ours_wide(&s))));
+    // openqmc's pmj scrambles by XOR (random digit scrambling) after an index shuffle: this is
+    // ours under the same kind of scramble
+    let s = mk("pmj02", Some("xor"));
+    out.push(("ldsample pmj02 (xor)", Box::new(move || ours(&s))));
+    let s = mk("pmj02", Some("xor"));
+    out.push(("ldsample pmj02 (xor), 8 dims/call", Box::new(move || ours_wide(&s))));
+    let s = mk("lattice", None);
+    out.push(("ldsample lattice, 8 dims/call", Box::new(move || ours_wide(&s))));
     out.push(("sobol_burley sample_4d", Box::new(burley_4d)));
     out.push(("sobol_burley sample", Box::new(burley_1d)));
     out.push(("openqmc sobol", Box::new(openqmc::<openqmc::sobol::SobolImpl>)));
@@ -169,3 +187,4 @@ pub fn contenders() -> Vec<(&'static str, Box<dyn Fn() -> f32>)> {
     out.push(("openqmc latticebn", Box::new(openqmc::<openqmc::latticebn::LatticeBnImpl>)));
     out
 }
+

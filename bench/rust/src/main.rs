@@ -41,9 +41,12 @@ fn main() {
     println!("pmj02bn / openqmc pmjbn = {:.2} [<= 0.7]", get("ldsample pmj02bn") / get("openqmc pmjbn"));
     println!("pmj02 8 dims/call / openqmc pmj = {:.2} [<= 0.5]", get("ldsample pmj02, 8 dims/call") / get("openqmc pmj"));
     println!("pmj02bn 8 dims/call / openqmc pmjbn = {:.2} [<= 0.7]", get("ldsample pmj02bn, 8 dims/call") / get("openqmc pmjbn"));
+    println!("pmj02 (xor) / openqmc pmj (xor too) = {:.2} [<= 0.5]", get("ldsample pmj02 (xor)") / get("openqmc pmj"));
+    println!("pmj02 (xor) 8 dims/call / openqmc pmj (xor too) = {:.2} [<= 0.5]", get("ldsample pmj02 (xor), 8 dims/call") / get("openqmc pmj"));
     println!("zsobol / openqmc sobolbn = {:.2} [<= 0.7]", get("ldsample zsobol") / get("openqmc sobolbn"));
     println!("zsobol 8 dims/call / openqmc sobolbn = {:.2} [<= 0.7]", get("ldsample zsobol, 8 dims/call") / get("openqmc sobolbn"));
     println!("lattice / openqmc lattice = {:.2}", get("ldsample lattice") / get("openqmc lattice"));
+    println!("lattice 8 dims/call / openqmc lattice = {:.2}", get("ldsample lattice, 8 dims/call") / get("openqmc lattice"));
     println!("zsobol ns per 2D sample = {:.2} [<= 10]", 2.0 * get("ldsample zsobol"));
     println!("zsobol 8 dims/call, ns per 2D sample = {:.2} [<= 10]", 2.0 * get("ldsample zsobol, 8 dims/call"));
     if !only.is_empty() && !only.iter().any(|o| "construction".contains(o.as_str())) {

@@ -302,40 +302,12 @@ impl<'a> Pixel<'a> {
     /// samplers both from pair dim / 2 when dim is even).
     #[inline(always)]
     pub fn get2_u32(&self, index: u32, dim: u32) -> [u32; 2] {
-        let s = self.s;
         if dim & 1 == 0 {
-            if let Kind::ZSobol(z) = &s.kind {
-                return z.pair_fast(self.x, self.y, index, z.pair_key(self.global, dim >> 1), s.scramble);
-            }
-            if let Kind::PaddedBn(tiles) = &s.kind {
-                let pair = (dim >> 1) as usize;
-                if pair < bluenoise::SHIPPED_PAIRS {
-                    // the seed and the domain shift the tile (toroidally), keeping its blue noise
-                    let t = bluenoise::SHIPPED_TILE;
-                    let (ox, oy) = (self.global as usize % t, (self.global >> 32) as usize % t);
-                    let at = ((self.y as usize + oy) % t) * t + (self.x as usize + ox) % t;
-                    return padded::pair(index, tiles[pair * t * t + at], Scramble::FastOwen);
-                }
-                return padded::pair(index, self.pair_key(dim >> 1), Scramble::FastOwen);
-            }
-            let pk = self.pair_key(dim >> 1);
-            match &s.kind {
-                Kind::Padded => return padded::pair(index, pk, s.scramble),
-                Kind::Pmj(t) => return pmj::pixel_pair(t, index, pk, s.scramble),
-                Kind::Stratified(st) => return st.pair(index, pk),
-                Kind::Lattice(z) => {
-                    // one hash gives both shifts
-                    let (d0, d1) = (dim as usize, dim as usize + 1);
-                    let (a, b) = (lattice::word(index, z[d0]), lattice::word(index, z[d1]));
-                    if !s.cranley_patterson {
-                        return [a, b];
-                    }
-                    return [a.wrapping_add(pk as u32), b.wrapping_add((pk >> 32) as u32)];
-                }
-                _ => {}
+            if let Some(w) = self.pair(index, dim >> 1) {
+                return w;
             }
         }
-        [self.get_u32(index, dim), self.get_u32(index, dim + 1)]
+        [self.one(index, dim), self.one(index, dim + 1)]
     }
 
     /// Dimension `dim` of sample `index` as a 0.32 word. Preconditions (checked by
@@ -343,6 +315,51 @@ impl<'a> Pixel<'a> {
     /// max_dims.
     #[inline(always)]
     pub fn get_u32(&self, index: u32, dim: u32) -> u32 {
+        self.one(index, dim)
+    }
+
+    /// Pair `pair` (dimensions 2 pair, 2 pair + 1) of the samplers built from pairs, and of the
+    /// lattice (whose two shifts come from one hash); None for the others. It calls neither
+    /// [`Pixel::get2_u32`] nor `one`, so nothing here is recursive: the mutual recursion
+    /// that was here kept `get2_u32` out of line in every caller (a call per pair, and the
+    /// caller's accumulators spilled around it).
+    #[inline(always)]
+    fn pair(&self, index: u32, pair: u32) -> Option<[u32; 2]> {
+        let s = self.s;
+        let pk = || self.pair_key(pair);
+        Some(match &s.kind {
+            Kind::ZSobol(z) => z.pair_fast(self.x, self.y, index, z.pair_key(self.global, pair), s.scramble),
+            Kind::PaddedBn(tiles) => {
+                let p = pair as usize;
+                if p < bluenoise::SHIPPED_PAIRS {
+                    // the seed and the domain shift the tile (toroidally), keeping its blue noise
+                    let t = bluenoise::SHIPPED_TILE;
+                    let (ox, oy) = (self.global as usize % t, (self.global >> 32) as usize % t);
+                    let at = ((self.y as usize + oy) % t) * t + (self.x as usize + ox) % t;
+                    padded::pair(index, tiles[p * t * t + at], Scramble::FastOwen)
+                } else {
+                    padded::pair(index, pk(), Scramble::FastOwen)
+                }
+            }
+            Kind::Padded => padded::pair(index, pk(), s.scramble),
+            Kind::Pmj(t) => pmj::pixel_pair(t, index, pk(), s.scramble),
+            Kind::Stratified(st) => st.pair(index, pk()),
+            Kind::Lattice(z) => {
+                let d = 2 * pair as usize;
+                let (a, b) = (lattice::word(index, z[d]), lattice::word(index, z[d + 1]));
+                if !s.cranley_patterson {
+                    return Some([a, b]);
+                }
+                let k = pk();
+                [a.wrapping_add(k as u32), b.wrapping_add((k >> 32) as u32)]
+            }
+            _ => return None,
+        })
+    }
+
+    /// One dimension of any sampler (a paired one's through `pair`).
+    #[inline(always)]
+    fn one(&self, index: u32, dim: u32) -> u32 {
         let s = self.s;
         let d = dim as usize;
         match &s.kind {
@@ -350,7 +367,10 @@ impl<'a> Pixel<'a> {
                 let mut g = Pcg64::at(s.seed, self.key, ((index as u128) << 32) | dim as u128);
                 (g.next_u64() >> 32) as u32
             }
-            Kind::Padded | Kind::PaddedBn(_) | Kind::ZSobol(_) | Kind::Pmj(_) | Kind::Stratified(_) => self.get2_u32(index, dim & !1)[(dim & 1) as usize],
+            Kind::Padded | Kind::PaddedBn(_) | Kind::ZSobol(_) | Kind::Pmj(_) | Kind::Stratified(_) => {
+                // always Some for these kinds
+                self.pair(index, dim >> 1).map_or(0, |w| w[(dim & 1) as usize])
+            }
             Kind::Halton(h) => {
                 let w = h.sample_at(self.base + index as u64 * h.stride(), d);
                 // a domain adds a toroidal shift to dimensions 2.. (the digit scrambles are fixed)
@@ -377,9 +397,10 @@ impl<'a> Pixel<'a> {
 
     /// Dimensions `dim .. dim + 8` (four pairs, `dim` even) of sample `index` as 0.32 words,
     /// in one call: for the padded Sobol samplers under fast Owen (and the blue-noise tiles'
-    /// first four pairs), and for pmj02 and pmj02bn under every scramble but exact Owen, this
-    /// is the 8-wide path (AVX2 or AVX-512 when the CPU has them, detected at run time; the
-    /// same bits as four `get2`, tested).
+    /// first four pairs), for pmj02, pmj02bn and zsobol under every scramble but exact Owen,
+    /// and for the lattice wherever eight multipliers remain, this is the 8-wide path (AVX2
+    /// or AVX-512 when the CPU has them, detected at run time; the same bits as four `get2`,
+    /// tested).
     #[inline(always)]
     pub fn get8_u32(&self, index: u32, dim: u32) -> [u32; 8] {
         self.wide::<false>(index, dim)
@@ -409,6 +430,12 @@ impl<'a> Pixel<'a> {
             let p = dim >> 1;
             if let Some(w) = pmj::quad(t, index, &[0, 1, 2, 3].map(|q| self.pair_key(p + q)), s.scramble) {
                 return out(w);
+            }
+        }
+        if let (Kind::Lattice(z), true) = (&s.kind, dim & 1 == 0) {
+            if let Some(z) = z.get(dim as usize..dim as usize + 8) {
+                let z: &[u32; 8] = z.try_into().expect("eight multipliers");
+                return lattice::quad_as::<F>(index, z, self.key, dim >> 1, s.cranley_patterson);
             }
         }
         if let (Kind::PaddedBn(tiles), true) = (&s.kind, dim & 1 == 0 && (dim >> 1) as usize + 4 <= bluenoise::SHIPPED_PAIRS) {
