@@ -242,14 +242,80 @@ impl LowTable {
     }
 }
 
-/// phi_b(n) directly (no state), for tests and single points.
+/// phi_b(n) directly (no state): random access, as the per-sample samplers use it.
 pub fn radical_inverse(base: &Base, n: u64) -> f64 {
-    Odometer::new(base, None, n).value()
+    numerator(base, None, None, None, n) as i64 as f64 / base.scale
+}
+
+/// The integer numerator R of the (digit-permuted) radical inverse of n, sum over all K
+/// positions of val_i(digit_i(n)) b^(K-1-i), as an [`Odometer`] at n holds it, but without
+/// state or allocation (random access: one digit per division, where the odometer built
+/// three vectors and divided K times, 53 in base 2). The positions `low` covers come from one
+/// lookup; past n's last digit every digit is 0, whose permuted values `zeros` sums
+/// ([`zero_tails`]; needed with `perm`, whose 0 may map elsewhere; without it, they add 0).
+#[inline]
+pub fn numerator(base: &Base, low: Option<&LowTable>, perm: Option<&DigitPerm>, zeros: Option<&[u64]>, n: u64) -> u64 {
+    let b = base.b as u64;
+    let (mut r, mut rest, mut i) = match low {
+        Some(t) => (t.t[(n % t.size) as usize], n / t.size, t.k),
+        None => (0, n, 0),
+    };
+    while rest != 0 && i < base.k {
+        let (q, a) = (rest / b, (rest % b) as u32);
+        let v = perm.map_or(a, |p| p.apply(i, a, base.b));
+        r += v as u64 * base.weights[i];
+        rest = q;
+        i += 1;
+    }
+    match (perm, zeros) {
+        (None, _) => r,
+        (Some(_), Some(z)) => r + z[i],
+        (Some(p), None) => r + (i..base.k).map(|m| p.apply(m, 0, base.b) as u64 * base.weights[m]).sum::<u64>(),
+    }
+}
+
+/// `zeros[i]`: what the digit 0 adds in every position from i on under `perm` (K + 1 entries),
+/// so that [`numerator`] stops at an index's last digit.
+pub fn zero_tails(base: &Base, perm: &DigitPerm) -> Vec<u64> {
+    let mut z = vec![0u64; base.k + 1];
+    for i in (0..base.k).rev() {
+        z[i] = z[i + 1] + perm.apply(i, 0, base.b) as u64 * base.weights[i];
+    }
+    z
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Random access equals the odometer's numerator: with and without a low table and a
+    /// permutation, with and without the zero tails, at both ends of the range.
+    #[test]
+    fn numerator_equals_the_odometer() {
+        let mut g = crate::util::pcg::Pcg64::new(5, 1);
+        for b in [2u32, 3, 5, 7, 61, 67, 131, 7919] {
+            let base = Base::new(b);
+            let perm = crate::randomize::DigitPermutation::new(9).for_dim(3, &base);
+            let tab = perm.clone().tabulated(b);
+            let zeros = zero_tails(&base, &perm);
+            let (plain_low, perm_low) = (LowTable::new(&base, None), LowTable::new(&base, Some(&perm)));
+            let mut ns: Vec<u64> = vec![0, 1, b as u64 - 1, b as u64, 1023, 1024, 1 << 32, base.capacity - 1];
+            ns.extend((0..200).map(|_| g.next_u64() % base.capacity));
+            ns.extend((0..200).map(|_| g.next_u64() % (1 << 20)));
+            for n in ns {
+                let plain = Odometer::new(&base, None, n).numerator();
+                assert_eq!(numerator(&base, None, None, None, n), plain, "b {b} n {n}");
+                assert_eq!(numerator(&base, Some(&plain_low), None, None, n), plain, "b {b} n {n}");
+                let want = Odometer::new(&base, Some(&perm), n).numerator();
+                for p in [&perm, &tab] {
+                    assert_eq!(numerator(&base, None, Some(p), None, n), want, "b {b} n {n}");
+                    assert_eq!(numerator(&base, None, Some(p), Some(&zeros), n), want, "b {b} n {n}");
+                    assert_eq!(numerator(&base, Some(&perm_low), Some(p), Some(&zeros), n), want, "b {b} n {n}");
+                }
+                assert_eq!(radical_inverse(&base, n), Odometer::new(&base, None, n).value());
+            }
+        }
+    }
 
     #[test]
     fn primes_are_right() {

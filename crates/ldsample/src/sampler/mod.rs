@@ -341,6 +341,11 @@ impl<'a> Pixel<'a> {
                     padded::pair(index, pk(), Scramble::FastOwen)
                 }
             }
+            Kind::Independent => {
+                // consecutive dimensions are consecutive outputs: one jump for both
+                let mut g = Pcg64::at(s.seed, self.key, ((index as u128) << 32) | (2 * pair) as u128);
+                [(g.next_u64() >> 32) as u32, (g.next_u64() >> 32) as u32]
+            }
             Kind::Padded => padded::pair(index, pk(), s.scramble),
             Kind::Pmj(t) => pmj::pixel_pair(t, index, pk(), s.scramble),
             Kind::Stratified(st) => st.pair(index, pk()),
@@ -445,6 +450,11 @@ impl<'a> Pixel<'a> {
             let p = (dim >> 1) as usize;
             let keys = [0, 1, 2, 3].map(|q| tiles[(p + q) * t * t + at]);
             return padded::quad_keys_as::<F>(index, &keys);
+        }
+        if let Kind::Independent = s.kind {
+            // one jump, then eight consecutive outputs (as eight `get` calls give)
+            let mut g = Pcg64::at(s.seed, self.key, ((index as u128) << 32) | dim as u128);
+            return out([0u32; 8].map(|_| (g.next_u64() >> 32) as u32));
         }
         let mut w = [0u32; 8];
         for q in 0..4 {

@@ -289,7 +289,7 @@ const GOLDEN: &[(&str, [u32; 4], u64)] = &[
 ];
 
 #[test]
-fn eight_dimensions_per_call_equal_four_pairs() {
+fn eight_dimensions_per_call_equal_four_pairs_and_eight_single_ones() {
     let mut cases: Vec<(&str, Option<&str>)> = names().into_iter().map(|n| (n, None)).collect();
     for scramble in ["none", "xor", "fast-owen", "owen"] {
         cases.extend([("pmj02", Some(scramble)), ("pmj02bn", Some(scramble)), ("padded-sobol", Some(scramble))]);
@@ -304,6 +304,10 @@ fn eight_dimensions_per_call_equal_four_pairs() {
             for (px, first) in [(s.pixel(x, y), 0), (s.pixel(x, y).domain(2), 2)] {
                 let want: Vec<u32> = (0..4).flat_map(|q| px.get2_u32(i, first + 2 * q)).collect();
                 assert_eq!(px.get8_u32(i, first).to_vec(), want, "{name} {scramble:?}");
+                // and a pair is its two dimensions, from an even or an odd start
+                let one: Vec<u32> = (0..9).map(|d| px.get_u32(i, first + d)).collect();
+                assert_eq!(want, one[..8], "{name} {scramble:?}");
+                assert_eq!(px.get2_u32(i, first + 1).to_vec(), one[1..3], "{name} {scramble:?}");
                 assert_eq!(px.get8(i, first).to_vec(), want.iter().map(|&w| digits::to_f32(w)).collect::<Vec<_>>(), "{name} {scramble:?}");
             }
         }

@@ -4,7 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::util::parallel::par_rows;
-use crate::arith::radical::{first_primes, Base, DigitPerm, LowTable, Odometer};
+use crate::arith::radical::{first_primes, numerator, zero_tails, Base, DigitPerm, LowTable, Odometer};
 use crate::randomize::cranley_patterson::toroidal_shift;
 use crate::randomize::owen::{owen64, owen_radical, owen_radical_keys, OWEN_CAPACITY};
 use crate::randomize::{CranleyPatterson, DigitPermutation, RadicalKind};
@@ -33,6 +33,9 @@ pub struct Halton {
     kind: RadicalKind,
     perms: Vec<DigitPerm>,
     tables: Vec<LowTable>,
+    /// Digit permutation, built for bulk fills: per radical dimension, what the digit 0 adds
+    /// from each position on ([`zero_tails`]), so random access stops at an index's last digit.
+    zeros: Vec<Vec<u64>>,
     /// Owen: per radical dimension, one key per digit position (the last is the tail's).
     owen_keys: Vec<Vec<u64>>,
     keys: Vec<u64>,
@@ -65,13 +68,14 @@ impl Halton {
             bases.iter().map(|b| LowTable::new(b, None)).collect()
         };
         let empty = CranleyPatterson::from_shifts(Vec::new());
-        let h = Halton { name, d, fraction, bases, kind, perms: Vec::new(), tables: plain_tables, owen_keys: Vec::new(), keys: Vec::new(), shifts: empty };
+        let h = Halton { name, d, fraction, bases, kind, perms: Vec::new(), tables: plain_tables, zeros: Vec::new(), owen_keys: Vec::new(), keys: Vec::new(), shifts: empty };
         let mut h = h.reseeded(seed);
         if kind == RadicalKind::DigitPermutation {
             // a generator built for bulk fills gets its permutations written out and its
             // permuted low-digit tables up front
             h.perms = std::mem::take(&mut h.perms).into_iter().zip(&h.bases).map(|(p, b)| p.tabulated(b.b)).collect();
             h.tables = h.bases.iter().enumerate().map(|(j, b)| LowTable::new(b, h.perms.get(j))).collect();
+            h.zeros = h.perms.iter().zip(&h.bases).map(|(p, b)| zero_tails(b, p)).collect();
         }
         Ok(h)
     }
@@ -101,7 +105,7 @@ impl Halton {
         } else {
             Vec::new()
         };
-        Halton { name: self.name, d, fraction, bases: bases.clone(), kind, perms, tables, owen_keys, keys, shifts }
+        Halton { name: self.name, d, fraction, bases: bases.clone(), kind, perms, tables, zeros: Vec::new(), owen_keys, keys, shifts }
     }
 
     /// Dimensions.
@@ -349,8 +353,9 @@ impl crate::seq::Sequence for Halton {
     fn capacity(&self) -> u128 {
         Halton::capacity(self) as u128
     }
-    /// Random access: one digit expansion of `index` (the bulk fill adds a table of the low
-    /// digits to an odometer of the high ones, which is the same integer numerator).
+    /// Random access: the low digits from the fill's table, then one digit per division (the
+    /// bulk fill adds the same table to an odometer of the high digits: the same integer
+    /// numerator, tested).
     fn value(&self, index: u64, dim: usize) -> f64 {
         let cp = self.kind == RadicalKind::CranleyPatterson;
         if let Some(total) = self.fraction {
@@ -364,7 +369,8 @@ impl crate::seq::Sequence for Halton {
         if self.kind == RadicalKind::Owen {
             return owen_radical(base, &self.owen_keys[j], index);
         }
-        let x = Odometer::new(base, self.perms.get(j), index).value();
+        let r = numerator(base, self.tables.get(j), self.perms.get(j), self.zeros.get(j).map(|z| z.as_slice()), index);
+        let x = r as i64 as f64 / base.scale;
         if cp {
             self.shifts.apply(x, dim)
         } else {
