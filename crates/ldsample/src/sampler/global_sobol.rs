@@ -19,8 +19,15 @@ pub struct GlobalSobol {
     inverse: Vec<u64>,
     /// 64 direction numbers per dimension, dimension-major, 0.64 words
     directions: Vec<u64>,
+    /// the first `BYTE_DIMS` dimensions' XOR of the direction numbers of every byte value at
+    /// each of the index's 8 byte positions (dimension, position, value): a word is then a few
+    /// lookups instead of one XOR per set index bit
+    bytes: Vec<u64>,
     dims: usize,
 }
+
+/// Dimensions with byte tables (16 KiB each).
+const BYTE_DIMS: usize = 32;
 
 impl GlobalSobol {
     /// A sampler for images up to width x height (padded to a power-of-two square <= 2^16)
@@ -61,7 +68,19 @@ impl GlobalSobol {
                 directions[dim * 64 + b] = v[b * d + dim];
             }
         }
-        Ok(GlobalSobol { m, inverse, directions, dims: d })
+        let tabulated = d.min(BYTE_DIMS);
+        let mut bytes = vec![0u64; tabulated * 8 * 256];
+        for dim in 0..tabulated {
+            for pos in 0..8 {
+                let t = &mut bytes[(dim * 8 + pos) * 256..(dim * 8 + pos + 1) * 256];
+                for v in 1..256usize {
+                    // v with its lowest bit cleared, plus that bit's direction number
+                    let low = v.trailing_zeros() as usize;
+                    t[v] = t[v & (v - 1)] ^ directions[dim * 64 + pos * 8 + low];
+                }
+            }
+        }
+        Ok(GlobalSobol { m, inverse, directions, bytes, dims: d })
     }
 
     /// Dimensions available.
@@ -88,9 +107,27 @@ impl GlobalSobol {
         base | (mid << m)
     }
 
-    /// Coordinate `dim` of Sobol point k as a 0.64 word (natural order).
+    /// Coordinate `dim` of Sobol point k as a 0.64 word (natural order): a lookup per nonzero
+    /// byte of k in the first dimensions, one XOR per set bit past them.
     #[inline(always)]
     pub fn word(&self, k: u64, dim: usize) -> u64 {
+        if dim < BYTE_DIMS {
+            if let Some(t) = self.bytes.get(dim * 2048..dim * 2048 + 2048) {
+                let (mut k, mut out, mut pos) = (k, 0u64, 0usize);
+                while k != 0 {
+                    out ^= t[pos * 256 + (k & 255) as usize];
+                    k >>= 8;
+                    pos += 1;
+                }
+                return out;
+            }
+        }
+        self.word_by_bits(k, dim)
+    }
+
+    /// [`GlobalSobol::word`] one set bit at a time.
+    #[inline(always)]
+    fn word_by_bits(&self, k: u64, dim: usize) -> u64 {
         let v = &self.directions[dim * 64..dim * 64 + 64];
         let (mut k, mut out, mut b) = (k, 0u64, 0usize);
         while k != 0 {
@@ -108,12 +145,37 @@ impl GlobalSobol {
     /// the pixel, the others scrambled under `key`.
     #[inline(always)]
     pub fn sample(&self, x: u32, y: u32, i: u32, dim: usize, key: u32, scramble: Scramble) -> u32 {
-        let k = self.index(x, y, i);
+        self.at(self.index(x, y, i), dim, key, scramble)
+    }
+
+    /// [`GlobalSobol::sample`] at Sobol index k (found once for all dimensions of a sample).
+    #[inline(always)]
+    pub fn at(&self, k: u64, dim: usize, key: u32, scramble: Scramble) -> u32 {
         let w = self.word(k, dim);
         if dim < 2 {
             ((w << self.m) >> 32) as u32
         } else {
             scramble.apply((w >> 32) as u32, key)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The byte tables give the bit-by-bit words, in tabulated dimensions and past them.
+    #[test]
+    fn byte_tables_equal_the_bit_loop() {
+        let g = GlobalSobol::new(300, 200, 40).unwrap();
+        let mut k = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..2000 {
+            for dim in [0, 1, 2, 7, 31, 32, 39] {
+                for kk in [k, k >> 40, k & 0xff, 0] {
+                    assert_eq!(g.word(kk, dim), g.word_by_bits(kk, dim), "k {kk} dim {dim}");
+                }
+            }
+            k = crate::util::hash::mix64(k);
         }
     }
 }

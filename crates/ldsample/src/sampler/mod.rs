@@ -346,6 +346,13 @@ impl<'a> Pixel<'a> {
                 let mut g = Pcg64::at(s.seed, self.key, ((index as u128) << 32) | (2 * pair) as u128);
                 [(g.next_u64() >> 32) as u32, (g.next_u64() >> 32) as u32]
             }
+            Kind::Sobol(g) => {
+                // the pixel's Sobol index once for both dimensions
+                let k = g.index(self.x, self.y, index);
+                let d = 2 * pair as usize;
+                let key = |d: usize| (hash3(self.global, purpose::GLOBAL_DIM, d as u64) >> 32) as u32;
+                [g.at(k, d, key(d), s.scramble), g.at(k, d + 1, key(d + 1), s.scramble)]
+            }
             Kind::Padded => padded::pair(index, pk(), s.scramble),
             Kind::Pmj(t) => pmj::pixel_pair(t, index, pk(), s.scramble),
             Kind::Stratified(st) => st.pair(index, pk()),
@@ -450,6 +457,11 @@ impl<'a> Pixel<'a> {
             let p = (dim >> 1) as usize;
             let keys = [0, 1, 2, 3].map(|q| tiles[(p + q) * t * t + at]);
             return padded::quad_keys_as::<F>(index, &keys);
+        }
+        if let Kind::Sobol(g) = &s.kind {
+            let k = g.index(self.x, self.y, index);
+            let d = dim as usize;
+            return out(std::array::from_fn(|j| g.at(k, d + j, (hash3(self.global, purpose::GLOBAL_DIM, (d + j) as u64) >> 32) as u32, s.scramble)));
         }
         if let Kind::Independent = s.kind {
             // one jump, then eight consecutive outputs (as eight `get` calls give)
