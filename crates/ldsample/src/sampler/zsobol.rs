@@ -220,7 +220,7 @@ impl ZSobol {
                 return Some(unsafe { quad_avx2::<F>(self, m, index, global, first_pair, scramble) });
             }
         }
-        Some(quad_body::<F, false>(self, m, index, global, first_pair, scramble))
+        Some(quad_body::<F, PORTABLE>(self, m, index, global, first_pair, scramble))
     }
 }
 
@@ -247,6 +247,52 @@ fn walk(z: &ZSobol, m: u64, top: u64, keys: &[u64; 4]) -> [u64; 4] {
         }
     }
     k
+}
+
+/// The walk [`quad_body`] runs (its `W`): portable, AVX2 or AVX-512.
+const PORTABLE: u8 = 0;
+const AVX2: u8 = 1;
+const AVX512: u8 = 2;
+
+/// [`walk`] in AVX2 lanes, one pair per lane, from the top level down (so each level's digit
+/// enters by a shift of two, not a variable shift). AVX2 has no 64-bit multiply, and the
+/// compiler's vectorisation of `walk` (across levels, through the stack) took 2x longer; only
+/// bits 32..64 of the hash matter (and only bit 63 on the odd level), so three 32 x 32
+/// products give them.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn walk_avx2(z: &ZSobol, m: u64, top: u64, keys: &[u64; 4]) -> [u64; 4] {
+    use std::arch::x86_64::*;
+    let odd = z.log2_spp & 1;
+    let kv = _mm256_set_epi64x(keys[3] as i64, keys[2] as i64, keys[1] as i64, keys[0] as i64);
+    let (l_lo, l_hi) = (_mm256_set1_epi64x(LEVEL as u32 as i64), _mm256_set1_epi64x((LEVEL >> 32) as i64));
+    // bits 32..64 of (higher ^ key) LEVEL, in the low half of each lane (garbage above)
+    let hash_hi = |higher: u64| {
+        let a = _mm256_xor_si256(_mm256_set1_epi64x(higher as i64), kv);
+        let carry = _mm256_srli_epi64::<32>(_mm256_mul_epu32(a, l_lo));
+        let cross = _mm256_add_epi64(_mm256_mul_epu32(a, l_hi), _mm256_mul_epu32(_mm256_srli_epi64::<32>(a), l_lo));
+        _mm256_add_epi64(carry, cross)
+    };
+    let mut acc = _mm256_setzero_si256();
+    for i in (odd..z.digits).rev() {
+        let shift = 2 * i - odd;
+        let row = _mm256_set1_epi64x(IMAGES[((m >> shift) & 3) as usize] as i64);
+        // 2r = 2 floor(hi32(h) 24 / 2^32)
+        let t = _mm256_mul_epu32(hash_hi(m >> (shift + 2)), _mm256_set1_epi64x(24));
+        let r2 = _mm256_and_si256(_mm256_srli_epi64::<31>(t), _mm256_set1_epi64x(!1));
+        let img = _mm256_and_si256(_mm256_srlv_epi64(row, r2), _mm256_set1_epi64x(3));
+        acc = _mm256_or_si256(_mm256_slli_epi64::<2>(acc), img);
+    }
+    let mut k = _mm256_or_si256(acc, _mm256_set1_epi64x(top as i64));
+    if odd == 1 {
+        let bit = _mm256_and_si256(_mm256_srli_epi64::<31>(hash_hi(m >> 1)), _mm256_set1_epi64x(1));
+        k = _mm256_or_si256(_mm256_slli_epi64::<1>(acc), _mm256_xor_si256(bit, _mm256_set1_epi64x((m & 1) as i64)));
+        k = _mm256_or_si256(k, _mm256_set1_epi64x(top as i64));
+    }
+    let mut out = [0u64; 4];
+    // SAFETY: `out` holds four u64, the 32 bytes stored.
+    unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, k) };
+    out
 }
 
 /// One level per lane of the AVX-512 walks: the permuted digit of the level whose shift is in
@@ -335,12 +381,17 @@ fn index_avx512(z: &ZSobol, morton: u64, index: u32, key: u64) -> u64 {
 /// one), then the Sobol words and their scrambles, written as loops over lanes so that the
 /// compiler vectorises them.
 #[inline(always)]
-fn quad_body<const F: bool, const W: bool>(z: &ZSobol, morton: u64, index: u32, global: u64, first_pair: u32, scramble: Scramble) -> [u32; 8] {
+fn quad_body<const F: bool, const W: u8>(z: &ZSobol, morton: u64, index: u32, global: u64, first_pair: u32, scramble: Scramble) -> [u32; 8] {
     let keys = z.quad_keys(global, first_pair);
     let (m, top) = z.split(morton, index);
     #[cfg(target_arch = "x86_64")]
-    // SAFETY: W is set only by `quad_avx512`, which runs where the CPU has AVX-512.
-    let k = if W { unsafe { walk_avx512(z, m, top, &keys) } } else { walk(z, m, top, &keys) };
+    let k = match W {
+        // SAFETY: W is AVX512 only in `quad_avx512`, which runs where the CPU has AVX-512.
+        AVX512 => unsafe { walk_avx512(z, m, top, &keys) },
+        // SAFETY: W is AVX2 only in `quad_avx2`, which runs where the CPU has AVX2.
+        AVX2 => unsafe { walk_avx2(z, m, top, &keys) },
+        _ => walk(z, m, top, &keys),
+    };
     #[cfg(not(target_arch = "x86_64"))]
     let k = walk(z, m, top, &keys);
     // bit-reversed Sobol words: dimension 0 reversed is k, dimension 1 the superset-sum
@@ -371,13 +422,13 @@ fn quad_body<const F: bool, const W: bool>(z: &ZSobol, morton: u64, index: u32, 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,popcnt")]
 unsafe fn quad_avx2<const F: bool>(z: &ZSobol, m: u64, index: u32, global: u64, first_pair: u32, scramble: Scramble) -> [u32; 8] {
-    quad_body::<F, false>(z, m, index, global, first_pair, scramble)
+    quad_body::<F, AVX2>(z, m, index, global, first_pair, scramble)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vl,avx512dq,gfni")]
 unsafe fn quad_avx512<const F: bool>(z: &ZSobol, m: u64, index: u32, global: u64, first_pair: u32, scramble: Scramble) -> [u32; 8] {
-    quad_body::<F, true>(z, m, index, global, first_pair, scramble)
+    quad_body::<F, AVX512>(z, m, index, global, first_pair, scramble)
 }
 
 #[cfg(test)]
@@ -437,13 +488,35 @@ mod tests {
                         let pk = shared_pair_key(g, first + q);
                         assert_eq!(z.pair_fast(x, y, index, pk, s), z.pair(x, y, index, pk, s));
                     }
-                    assert_eq!(quad_body::<false, false>(&z, morton2(x, y), index, g, first, s).to_vec(), want);
+                    assert_eq!(quad_body::<false, PORTABLE>(&z, morton2(x, y), index, g, first, s).to_vec(), want);
                     assert_eq!(z.quad_as::<false>(x, y, index, g, first, s).unwrap().to_vec(), want);
                     let f: Vec<u32> = want.iter().map(|&w| crate::sampler::digits::to_f32(w).to_bits()).collect();
                     assert_eq!(z.quad_as::<true>(x, y, index, g, first, s).unwrap().to_vec(), f);
                 }
             }
             assert!(z.quad_as::<false>(0, 0, 0, 1, 0, Scramble::Owen).is_none());
+        }
+    }
+
+    /// The AVX2 walk gives the portable walk's indices, odd and even log2 spp, on whatever
+    /// path `quad_as` takes on the machine running the tests.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_avx2_walk_equals_the_portable_one() {
+        if !crate::util::simd::cpu().avx2 {
+            return;
+        }
+        for (spp, res) in [(1u32, 8u32), (2, 8), (16, 256), (32, 64), (4, 1 << 15), (8, 1 << 16)] {
+            let z = ZSobol::new(spp, res, res, 7).unwrap();
+            let mut g = 0x0123_4567_89ab_cdefu64;
+            for _ in 0..500 {
+                g = mix64(g);
+                let (x, y) = ((g as u32) % res, ((g >> 32) as u32) % res);
+                let (m, top) = z.split(morton2(x, y), (g >> 13) as u32 % (3 * spp));
+                let keys = [1, 2, 3, 4].map(|j| mix64(g ^ j));
+                // SAFETY: the CPU has AVX2 (checked above).
+                assert_eq!(unsafe { walk_avx2(&z, m, top, &keys) }, walk(&z, m, top, &keys), "spp {spp} res {res}");
+            }
         }
     }
 
