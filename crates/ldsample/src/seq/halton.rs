@@ -300,13 +300,23 @@ fn quotients_body(nums: &[u64], scale: f64, out: &mut [f64]) {
     if inv * scale == 1.0 && scale.to_bits() & ((1u64 << 52) - 1) == 0 {
         // a power of two: the product is the quotient
         for (o, &t) in out.iter_mut().zip(nums) {
-            *o = t as i64 as f64 * inv;
+            *o = exact_f64(t) * inv;
         }
         return;
     }
     for (o, &t) in out.iter_mut().zip(nums) {
-        *o = exact_quotient(t as i64 as f64, scale, inv);
+        *o = exact_quotient(exact_f64(t), scale, inv);
     }
+}
+
+/// t < 2^53 as f64, exactly, by integer and float operations that vectorise: AVX2 has no
+/// 64-bit integer to double conversion, so `as f64` ran lane by lane (a quarter of the
+/// quotients' time). The high half enters as 2^84 + hi 2^32, the low as 2^52 + lo; removing
+/// 2^84 + 2^52 from the first is exact (a multiple of 2^32 below 2^53), and so is the sum.
+#[inline(always)]
+fn exact_f64(t: u64) -> f64 {
+    let hi = f64::from_bits((t >> 32) | 0x4530_0000_0000_0000) - f64::from_bits(0x4530_0000_0010_0000);
+    hi + f64::from_bits((t & 0xffff_ffff) | 0x4330_0000_0000_0000)
 }
 
 /// n / scale correctly rounded, for integers 0 <= n < scale <= 2^53 with scale not a power of
@@ -396,6 +406,17 @@ mod tests {
     /// The division-free quotient equals IEEE division for every base of the first 64 primes,
     /// on random numerators, the extremes, and numerators whose quotients sit next to powers of
     /// two (where the ulp changes).
+    #[test]
+    fn exact_f64_equals_the_conversion() {
+        let mut t = 0x0123_4567_89ab_cdefu64;
+        for _ in 0..100_000 {
+            t = crate::util::hash::mix64(t);
+            for v in [t >> 11, t >> 12, t >> 40, t & 0xffff_ffff, (t >> 11) | 0xffff_ffff, 0, 1, (1 << 53) - 1, 1 << 52, 1 << 32] {
+                assert_eq!(exact_f64(v).to_bits(), (v as f64).to_bits(), "{v}");
+            }
+        }
+    }
+
     #[test]
     fn exact_quotient_equals_division() {
         let mut g = crate::util::pcg::Pcg64::new(17, 0);
