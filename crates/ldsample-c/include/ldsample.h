@@ -122,8 +122,9 @@ enum ldsample_status ldsample_get2(const struct ldsample_pixel *p,
 
 // Dimensions `dim .. dim + 8` (four 2D decisions, `dim` even) of sample `index` as eight
 // floats in one call: the same values as four `ldsample_get2` calls, computed together (in
-// vector lanes for the padded Sobol samplers and pmj02/pmj02bn; 3x to 4x less time per value
-// in the core's render-loop benchmark).
+// vector lanes for the padded Sobol samplers, pmj02/pmj02bn, ZSobol and the lattice; 2x to
+// 3.5x less time per value than four `ldsample_get2` calls in the core's render-loop
+// benchmark).
 //
 // # Safety
 // `p` points to a pixel of a live sampler, `out` to eight floats.

@@ -412,7 +412,8 @@ impl<'a> Pixel<'a> {
     /// first four pairs), for pmj02, pmj02bn and zsobol under every scramble but exact Owen,
     /// and for the lattice wherever eight multipliers remain, this is the 8-wide path (AVX2
     /// or AVX-512 when the CPU has them, detected at run time; the same bits as four `get2`,
-    /// tested).
+    /// tested). The global Sobol sampler finds its index once and the independent one jumps
+    /// its generator once for all eight.
     #[inline(always)]
     pub fn get8_u32(&self, index: u32, dim: u32) -> [u32; 8] {
         self.wide::<false>(index, dim)
