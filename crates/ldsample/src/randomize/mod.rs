@@ -162,9 +162,20 @@ unsafe fn store_avx2<R: DigitalRandomizer, W: Word, T: FromWord<W>>(words: &[W],
     store_portable::<R, W, T>(words, keys, out)
 }
 
+/// Eight words at a time: randomized together, then converted. One fused loop ran at the
+/// width of the output (four f64 per AVX2 register), so the 32-bit words' hashing used half
+/// of each register.
 #[inline(always)]
 fn store_portable<R: DigitalRandomizer, W: Word, T: FromWord<W>>(words: &[W], keys: &[W], out: &mut [T]) {
-    out.iter_mut().zip(words.iter().zip(keys)).for_each(|(o, (&x, &k))| *o = T::from_word(R::apply_keyed(x, k.to_u64())));
+    let full = out.len() / 8 * 8;
+    let (head, tail) = out.split_at_mut(full);
+    for ((o, x), k) in head.chunks_exact_mut(8).zip(words.chunks_exact(8)).zip(keys.chunks_exact(8)) {
+        let w: [W; 8] = std::array::from_fn(|j| R::apply_keyed(x[j], k[j].to_u64()));
+        for (o, w) in o.iter_mut().zip(w) {
+            *o = T::from_word(w);
+        }
+    }
+    tail.iter_mut().zip(words[full..].iter().zip(&keys[full..])).for_each(|(o, (&x, &k))| *o = T::from_word(R::apply_keyed(x, k.to_u64())));
 }
 
 #[cfg(test)]
