@@ -150,7 +150,7 @@ impl PixelSampler {
                 }
                 let len = crate::util::limits::check_output(k as u64 * n, sp.dims as u64, 8)?;
                 let seq = catalogue().iter().any(|g| g.name == sp.name && g.kind == "sequence");
-                let mut t = vec![0.0; len];
+                let mut t: Vec<f64> = crate::util::alloc::zeroed(len)?;
                 if sp.scramble == "none" && seq {
                     // consecutive blocks of one sequence
                     let g = Generator::new(&sp.name, sp.dims, "none", Some(sp.seed), Some(k as u64 * n), &sp.params)?;

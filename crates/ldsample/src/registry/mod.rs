@@ -233,7 +233,8 @@ impl Generator {
 pub fn points(name: &str, n: u64, d: usize, scramble: &str, seed: Option<u64>, params: &Params) -> Result<Vec<f64>> {
     let len = crate::util::limits::check_output(n, d as u64, 8)?;
     let g = Generator::new(name, d, scramble, seed, Some(n), params)?;
-    let mut out = vec![0.0; len];
+    // huge pages and an error (not an abort) if the system refuses
+    let mut out: Vec<f64> = crate::util::alloc::zeroed(len)?;
     g.fill(0, Output::F64(&mut out))?;
     Ok(out)
 }
