@@ -1,6 +1,7 @@
 //! PCG64 (O'Neill 2014, XSL-RR 128/64) with O(log n) jump-ahead, and the LCG jump it uses.
 
 use crate::util::hash::{mix64, u64_to_unit_f64};
+use std::sync::OnceLock;
 
 /// The affine map (A, C) with x_{k+delta} = A x_k + C (mod 2^128) for the LCG
 /// x -> mult x + inc, in O(log delta) (Brown 1994, "Random number generation with arbitrary
@@ -61,10 +62,26 @@ impl Pcg64 {
         u64_to_unit_f64(self.next_u64())
     }
 
-    /// Jump ahead by `delta` outputs in O(log delta).
+    /// Jump ahead by `delta` outputs: one composition of tabulated jumps per nonzero byte of
+    /// delta (the same state as [`lcg_jump`], tested), so the per-sample jumps of the
+    /// independent sampler, (index << 32) | dim, cost two or three compositions instead of a
+    /// squaring per bit (36 for index 16).
     pub fn advance(&mut self, delta: u128) {
-        let (mult, plus) = lcg_jump(PCG_MULT, self.inc, delta);
-        self.state = mult.wrapping_mul(self.state).wrapping_add(plus);
+        let t = jumps();
+        // the jump (m^delta, S(delta)), S(d) = 1 + m + ... + m^(d-1), byte by byte
+        let (mut a, mut sum) = (1u128, 0u128);
+        let (mut d, mut p) = (delta, 0usize);
+        while d != 0 {
+            let v = (d & 255) as usize;
+            if v != 0 {
+                let (a2, s2) = t[p * 256 + v];
+                sum = sum.wrapping_add(a.wrapping_mul(s2));
+                a = a.wrapping_mul(a2);
+            }
+            d >>= 8;
+            p += 1;
+        }
+        self.state = a.wrapping_mul(self.state).wrapping_add(self.inc.wrapping_mul(sum));
     }
 
     /// The generator positioned at output `index` of (seed, stream).
@@ -87,9 +104,53 @@ impl Pcg64 {
     }
 }
 
+/// PCG64's jumps of v 256^p steps, (m^(v 256^p), S(v 256^p)) at p 256 + v, for the 16 byte
+/// positions of a 128-bit delta (128 KiB, built once on first use). They do not depend on the
+/// stream: the increment only scales S, so one table serves every stream.
+fn jumps() -> &'static [(u128, u128)] {
+    static T: OnceLock<Vec<(u128, u128)>> = OnceLock::new();
+    T.get_or_init(|| {
+        let mut t = vec![(1u128, 0u128); 16 * 256];
+        // the jump of one unit (256^p steps) at position p
+        let mut unit = (PCG_MULT, 1u128);
+        for p in 0..16 {
+            for v in 1..256 {
+                // (v - 1) units, then one: S(d1 + d2) = S(d1) + m^d1 S(d2)
+                let (a, s) = t[p * 256 + v - 1];
+                t[p * 256 + v] = (a.wrapping_mul(unit.0), s.wrapping_add(a.wrapping_mul(unit.1)));
+            }
+            let (a, s) = t[p * 256 + 255];
+            unit = (a.wrapping_mul(unit.0), s.wrapping_add(a.wrapping_mul(unit.1)));
+        }
+        t
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The tabulated jump lands where the bit-by-bit one does, for lengths of every size.
+    #[test]
+    fn tabulated_jumps_equal_lcg_jump() {
+        let mut h = 0x0123_4567_89ab_cdefu64;
+        for k in 0..3000 {
+            h = mix64(h);
+            let wide = ((mix64(h ^ 1) as u128) << 64) | h as u128;
+            let delta = match k % 5 {
+                0 => wide,
+                1 => wide >> 64,
+                2 => (((h >> 32) as u128) << 32) | (h & 7) as u128,
+                3 => (h & 0xffff) as u128,
+                _ => k as u128,
+            };
+            let g = Pcg64::new(h, h >> 17);
+            let mut a = g.clone();
+            a.advance(delta);
+            let (mult, plus) = lcg_jump(PCG_MULT, g.inc, delta);
+            assert_eq!(a.state, mult.wrapping_mul(g.state).wrapping_add(plus), "delta {delta}");
+        }
+    }
 
     #[test]
     fn advance_equals_stepping() {
