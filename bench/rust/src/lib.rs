@@ -177,6 +177,17 @@ pub fn contenders() -> Vec<(&'static str, Box<dyn Fn() -> f32>)> {
     out.push(("ldsample pmj02 (xor), 8 dims/call", Box::new(move || ours_wide(&s))));
     let s = mk("lattice", None);
     out.push(("ldsample lattice, 8 dims/call", Box::new(move || ours_wide(&s))));
+    // the others' get8: four pairs' shared work once (the global Sobol index, the independent
+    // generator's jump), or four get2 calls
+    for (label, name) in [
+        ("ldsample sobol (global), 8 dims/call", "sobol"),
+        ("ldsample stratified, 8 dims/call", "stratified"),
+        ("ldsample halton, 8 dims/call", "halton"),
+        ("ldsample independent, 8 dims/call", "independent"),
+    ] {
+        let s = mk(name, None);
+        out.push((label, Box::new(move || ours_wide(&s))));
+    }
     out.push(("sobol_burley sample_4d", Box::new(burley_4d)));
     out.push(("sobol_burley sample", Box::new(burley_1d)));
     out.push(("openqmc sobol", Box::new(openqmc::<openqmc::sobol::SobolImpl>)));
