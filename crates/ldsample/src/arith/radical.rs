@@ -61,6 +61,26 @@ pub struct Base {
     pub scale: f64,
     /// b^K: indices at or past it would lose digits.
     pub capacity: u64,
+    /// ceil(2^64 / b): x / b = mulhi(x, magic) for x < 2^32 ([`div_small`]).
+    pub magic: u64,
+}
+
+/// (x / d, x % d) for d in 2..2^32 with `magic` = ceil(2^64 / d): one multiply when x < 2^32
+/// (exact there: Lemire, Kaser, Kurz 2019, "Faster remainder by direct computation", where a
+/// divide by a run-time base took 10-18 cycles per digit), the division otherwise.
+#[inline(always)]
+pub fn div_small(x: u64, d: u64, magic: u64) -> (u64, u64) {
+    if x >> 32 == 0 {
+        let q = ((x as u128 * magic as u128) >> 64) as u64;
+        (q, x - q * d)
+    } else {
+        (x / d, x % d)
+    }
+}
+
+/// ceil(2^64 / d) for d >= 2 (the magic of [`div_small`]).
+fn magic_of(d: u64) -> u64 {
+    (u64::MAX / d).wrapping_add(1)
 }
 
 impl Base {
@@ -77,7 +97,7 @@ impl Base {
         for i in (0..k.saturating_sub(1)).rev() {
             weights[i] = weights[i + 1] * b as u64;
         }
-        Base { b, k, weights, scale: p as f64, capacity: p }
+        Base { b, k, weights, scale: p as f64, capacity: p, magic: magic_of(b as u64) }
     }
 
     /// The digits of n, least significant first (K of them).
@@ -205,6 +225,8 @@ pub struct LowTable {
     pub size: u64,
     /// The numerator contribution of every low index.
     pub t: Vec<u64>,
+    /// ceil(2^64 / size) ([`div_small`]; 0 when size is 1).
+    pub magic: u64,
 }
 
 /// Low tables hold at most this many entries per base.
@@ -238,7 +260,7 @@ impl LowTable {
                     .sum()
             })
             .collect();
-        LowTable { k, size, t }
+        LowTable { k, size, t, magic: if size > 1 { magic_of(size) } else { 0 } }
     }
 }
 
@@ -257,11 +279,15 @@ pub fn radical_inverse(base: &Base, n: u64) -> f64 {
 pub fn numerator(base: &Base, low: Option<&LowTable>, perm: Option<&DigitPerm>, zeros: Option<&[u64]>, n: u64) -> u64 {
     let b = base.b as u64;
     let (mut r, mut rest, mut i) = match low {
-        Some(t) => (t.t[(n % t.size) as usize], n / t.size, t.k),
-        None => (0, n, 0),
+        Some(t) if t.size > 1 => {
+            let (q, a) = div_small(n, t.size, t.magic);
+            (t.t[a as usize], q, t.k)
+        }
+        _ => (0, n, 0),
     };
     while rest != 0 && i < base.k {
-        let (q, a) = (rest / b, (rest % b) as u32);
+        let (q, a) = div_small(rest, b, base.magic);
+        let a = a as u32;
         let v = perm.map_or(a, |p| p.apply(i, a, base.b));
         r += v as u64 * base.weights[i];
         rest = q;
@@ -291,6 +317,20 @@ mod tests {
     /// Random access equals the odometer's numerator: with and without a low table and a
     /// permutation, with and without the zero tails, at both ends of the range.
     #[test]
+    fn div_small_equals_division() {
+        let mut g = crate::util::pcg::Pcg64::new(2, 3);
+        for d in [2u64, 3, 5, 7, 8, 131, 729, 1024, 1000, 7919, (1 << 31) + 11, u32::MAX as u64] {
+            let m = magic_of(d);
+            let mut xs: Vec<u64> = vec![0, 1, d - 1, d, d + 1, u32::MAX as u64, (u32::MAX as u64) - d, 1 << 32, u64::MAX];
+            xs.extend((0..20_000).map(|_| g.next_u64() >> 32));
+            xs.extend((0..2000).map(|_| g.next_u64()));
+            for x in xs {
+                assert_eq!(div_small(x, d, m), (x / d, x % d), "{x} / {d}");
+            }
+        }
+    }
+
+    #[test]
     fn numerator_equals_the_odometer() {
         let mut g = crate::util::pcg::Pcg64::new(5, 1);
         for b in [2u32, 3, 5, 7, 61, 67, 131, 7919] {
@@ -299,7 +339,7 @@ mod tests {
             let tab = perm.clone().tabulated(b);
             let zeros = zero_tails(&base, &perm);
             let (plain_low, perm_low) = (LowTable::new(&base, None), LowTable::new(&base, Some(&perm)));
-            let mut ns: Vec<u64> = vec![0, 1, b as u64 - 1, b as u64, 1023, 1024, 1 << 32, base.capacity - 1];
+            let mut ns: Vec<u64> = vec![0, 1, b as u64 - 1, b as u64, 1023, 1024, (1 << 32) - 1, 1 << 32, base.capacity - 1];
             ns.extend((0..200).map(|_| g.next_u64() % base.capacity));
             ns.extend((0..200).map(|_| g.next_u64() % (1 << 20)));
             for n in ns {
