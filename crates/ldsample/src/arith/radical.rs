@@ -314,8 +314,7 @@ pub fn zero_tails(base: &Base, perm: &DigitPerm) -> Vec<u64> {
 mod tests {
     use super::*;
 
-    /// Random access equals the odometer's numerator: with and without a low table and a
-    /// permutation, with and without the zero tails, at both ends of the range.
+    /// The multiply-by-magic digit split equals division, at the edges of both of its paths.
     #[test]
     fn div_small_equals_division() {
         let mut g = crate::util::pcg::Pcg64::new(2, 3);
@@ -330,6 +329,8 @@ mod tests {
         }
     }
 
+    /// Random access equals the odometer's numerator: with and without a low table and a
+    /// permutation, with and without the zero tails, at both ends of the range.
     #[test]
     fn numerator_equals_the_odometer() {
         let mut g = crate::util::pcg::Pcg64::new(5, 1);

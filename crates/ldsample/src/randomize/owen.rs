@@ -3,7 +3,7 @@
 //! hash-based Owen scrambling", JCGT 9(4)) with Vegdahl's constants; base b keys one
 //! permutation per (digit position, prefix).
 
-use crate::arith::radical::Base;
+use crate::arith::radical::{div_small, Base};
 use crate::randomize::DigitalRandomizer;
 use crate::util::hash::{hash2, hash3, mix64, permute, purpose, u64_to_unit_f64};
 use crate::util::word::Word;
@@ -114,14 +114,12 @@ pub fn owen_radical(base: &Base, keys: &[u64], n: u64) -> f64 {
         return u64_to_unit_f64(owen64(n.reverse_bits(), keys[0]));
     }
     let b = base.b as u64;
-    // n < 2^32 here: q = floor(n / b) = mulhi(n, ceil(2^64 / b)) exactly
-    // (Lemire, Kaser, Kurz 2019, "Faster remainder by direct computation").
-    let magic = (u64::MAX / b).wrapping_add(1);
     let l = keys.len() - 1;
     let (mut rest, mut prefix, mut pw, mut r) = (n, 0u64, 1u64, 0u64);
     for (i, &key) in keys[..l].iter().enumerate() {
-        let q = ((rest as u128 * magic as u128) >> 64) as u64;
-        let a = (rest - q * b) as u32;
+        // n < 2^32 here: one multiply per digit (the base's own magic, not one divide per call)
+        let (q, a) = div_small(rest, b, base.magic);
+        let a = a as u32;
         rest = q;
         let v = permute(a, base.b, mix64(key ^ prefix));
         r += v as u64 * base.weights[i];

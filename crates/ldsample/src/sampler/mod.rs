@@ -298,6 +298,12 @@ impl<'a> Pixel<'a> {
         padded::pair_key(self.key, pair)
     }
 
+    /// The global Sobol sampler's scramble key of dimension `dim`, shared by every pixel.
+    #[inline(always)]
+    fn global_dim_key(&self, dim: usize) -> u32 {
+        (hash3(self.global, purpose::GLOBAL_DIM, dim as u64) >> 32) as u32
+    }
+
     /// Dimensions `dim` and `dim + 1` of sample `index` as 0.32 words (for the padded
     /// samplers both from pair dim / 2 when dim is even).
     #[inline(always)]
@@ -350,8 +356,7 @@ impl<'a> Pixel<'a> {
                 // the pixel's Sobol index once for both dimensions
                 let k = g.index(self.x, self.y, index);
                 let d = 2 * pair as usize;
-                let key = |d: usize| (hash3(self.global, purpose::GLOBAL_DIM, d as u64) >> 32) as u32;
-                [g.at(k, d, key(d), s.scramble), g.at(k, d + 1, key(d + 1), s.scramble)]
+                [g.at(k, d, self.global_dim_key(d), s.scramble), g.at(k, d + 1, self.global_dim_key(d + 1), s.scramble)]
             }
             Kind::Padded => padded::pair(index, pk(), s.scramble),
             Kind::Pmj(t) => pmj::pixel_pair(t, index, pk(), s.scramble),
@@ -392,7 +397,7 @@ impl<'a> Pixel<'a> {
                     w
                 }
             }
-            Kind::Sobol(g) => g.sample(self.x, self.y, index, d, (hash3(self.global, purpose::GLOBAL_DIM, dim as u64) >> 32) as u32, s.scramble),
+            Kind::Sobol(g) => g.sample(self.x, self.y, index, d, self.global_dim_key(d), s.scramble),
             Kind::Lattice(z) => {
                 let w = lattice::word(index, z[d]);
                 let pk = self.pair_key(dim >> 1);
@@ -462,7 +467,7 @@ impl<'a> Pixel<'a> {
         if let Kind::Sobol(g) = &s.kind {
             let k = g.index(self.x, self.y, index);
             let d = dim as usize;
-            return out(std::array::from_fn(|j| g.at(k, d + j, (hash3(self.global, purpose::GLOBAL_DIM, (d + j) as u64) >> 32) as u32, s.scramble)));
+            return out(std::array::from_fn(|j| g.at(k, d + j, self.global_dim_key(d + j), s.scramble)));
         }
         if let Kind::Independent = s.kind {
             // one jump, then eight consecutive outputs (as eight `get` calls give)

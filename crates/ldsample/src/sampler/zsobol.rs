@@ -283,12 +283,12 @@ fn walk_avx2(z: &ZSobol, m: u64, top: u64, keys: &[u64; 4]) -> [u64; 4] {
         let img = _mm256_and_si256(_mm256_srlv_epi64(row, r2), _mm256_set1_epi64x(3));
         acc = _mm256_or_si256(_mm256_slli_epi64::<2>(acc), img);
     }
-    let mut k = _mm256_or_si256(acc, _mm256_set1_epi64x(top as i64));
     if odd == 1 {
+        // the single-bit level 0 below the others: bit 63 of its hash flips m's lowest bit
         let bit = _mm256_and_si256(_mm256_srli_epi64::<31>(hash_hi(m >> 1)), _mm256_set1_epi64x(1));
-        k = _mm256_or_si256(_mm256_slli_epi64::<1>(acc), _mm256_xor_si256(bit, _mm256_set1_epi64x((m & 1) as i64)));
-        k = _mm256_or_si256(k, _mm256_set1_epi64x(top as i64));
+        acc = _mm256_or_si256(_mm256_slli_epi64::<1>(acc), _mm256_xor_si256(bit, _mm256_set1_epi64x((m & 1) as i64)));
     }
+    let k = _mm256_or_si256(acc, _mm256_set1_epi64x(top as i64));
     let mut out = [0u64; 4];
     // SAFETY: `out` holds four u64, the 32 bytes stored.
     unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, k) };

@@ -403,9 +403,7 @@ mod tests {
         out
     }
 
-    /// The division-free quotient equals IEEE division for every base of the first 64 primes,
-    /// on random numerators, the extremes, and numerators whose quotients sit next to powers of
-    /// two (where the ulp changes).
+    /// The vectorisable conversion equals `as f64` below 2^53, at its edges and on random words.
     #[test]
     fn exact_f64_equals_the_conversion() {
         let mut t = 0x0123_4567_89ab_cdefu64;
@@ -417,6 +415,9 @@ mod tests {
         }
     }
 
+    /// The division-free quotient equals IEEE division for every base of the first 64 primes,
+    /// on random numerators, the extremes, and numerators whose quotients sit next to powers of
+    /// two (where the ulp changes).
     #[test]
     fn exact_quotient_equals_division() {
         let mut g = crate::util::pcg::Pcg64::new(17, 0);
